@@ -1,0 +1,1 @@
+#include <hilde/core/types.hpp>

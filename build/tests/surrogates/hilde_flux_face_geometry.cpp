@@ -1,0 +1,1 @@
+#include <hilde/flux/face_geometry.hpp>

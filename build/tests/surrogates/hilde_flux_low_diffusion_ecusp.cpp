@@ -1,0 +1,1 @@
+#include <hilde/flux/low_diffusion_ecusp.hpp>

@@ -1,0 +1,1 @@
+#include <hilde/flux/physical_flux.hpp>

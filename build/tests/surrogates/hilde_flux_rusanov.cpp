@@ -1,0 +1,1 @@
+#include <hilde/flux/rusanov.hpp>

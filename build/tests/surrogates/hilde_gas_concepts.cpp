@@ -1,0 +1,1 @@
+#include <hilde/gas/concepts.hpp>

@@ -1,0 +1,1 @@
+#include <hilde/gas/ideal_gas.hpp>

@@ -1,0 +1,1 @@
+#include <hilde/gas/reference_state.hpp>

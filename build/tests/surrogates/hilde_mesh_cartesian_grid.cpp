@@ -1,0 +1,1 @@
+#include <hilde/mesh/cartesian_grid.hpp>

@@ -1,0 +1,1 @@
+#include <hilde/parallel/for_each.hpp>

@@ -1,0 +1,1 @@
+#include <hilde/reconstruction/muscl.hpp>

@@ -1,0 +1,1 @@
+#include <hilde/reconstruction/weno5.hpp>

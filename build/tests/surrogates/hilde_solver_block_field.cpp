@@ -1,0 +1,1 @@
+#include <hilde/solver/block_field.hpp>

@@ -1,0 +1,1 @@
+#include <hilde/solver/cartesian_solver.hpp>

@@ -1,0 +1,1 @@
+#include <hilde/time/concepts.hpp>

@@ -1,0 +1,1 @@
+#include <hilde/time/ssp_rk3.hpp>
