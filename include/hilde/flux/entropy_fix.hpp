@@ -14,7 +14,8 @@ namespace hilde::flux {
 /// delta = `coefficient` * (|u_n| + c) (the spectral radius of the face).
 struct HartenEntropyFix {
   Real coefficient = 0.1;
-  explicit HartenEntropyFix(Real c = 0.1) : coefficient(c) {
+  HartenEntropyFix() = default;
+  explicit HartenEntropyFix(Real c) : coefficient(c) {
     require(std::isfinite(c) && c >= 0 && c < 1, "HartenEntropyFix: coefficient must be in [0, 1), got " +
                                                      std::to_string(c));
   }

@@ -36,7 +36,8 @@ class IdealGas {
   using Primitive = gas::Primitive<D, S>;
   using Vector = Eigen::Matrix<Real, D, 1>;
 
-  explicit IdealGas(Real gamma = 1.4) : m_gamma(gamma) {
+  IdealGas() : IdealGas(1.4) {}
+  explicit IdealGas(Real gamma) : m_gamma(gamma) {
     require(std::isfinite(gamma) && gamma > 1.0,
             "IdealGas: gamma must be a finite number > 1, got " + std::to_string(gamma));
   }

@@ -54,7 +54,8 @@ class Weno5 {
   static constexpr int formal_order = 5;
   static constexpr std::array<Real, 3> linear_weights{0.1, 0.6, 0.3};
 
-  explicit Weno5(Real epsilon = 1e-2, int exponent = 2) : m_eps(epsilon), m_p(exponent) {
+  Weno5() : Weno5(1e-2, 2) {}
+  explicit Weno5(Real epsilon, int exponent = 2) : m_eps(epsilon), m_p(exponent) {
     require(std::isfinite(epsilon) && epsilon > 0, "Weno5: epsilon must be > 0, got " + std::to_string(epsilon));
     require(exponent >= 1 && exponent <= 4, "Weno5: weight exponent must be 1..4, got " + std::to_string(exponent));
   }

@@ -20,7 +20,8 @@ class Weno5Z {
   static constexpr int stencil_size = 6;
   static constexpr int formal_order = 5;
 
-  explicit Weno5Z(Real epsilon = 1e-40, int exponent = 2) : m_eps(epsilon), m_p(exponent) {
+  Weno5Z() : Weno5Z(1e-40, 2) {}
+  explicit Weno5Z(Real epsilon, int exponent = 2) : m_eps(epsilon), m_p(exponent) {
     require(std::isfinite(epsilon) && epsilon > 0, "Weno5Z: epsilon must be > 0, got " + std::to_string(epsilon));
     require(exponent >= 1 && exponent <= 4, "Weno5Z: exponent must be 1..4, got " + std::to_string(exponent));
   }

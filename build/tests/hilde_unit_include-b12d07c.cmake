@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build/tests/hilde_unit_tests-b12d07c.cmake")
-  include("/work/main/build/tests/hilde_unit_tests-b12d07c.cmake")
-else()
-  add_test(hilde_unit_NOT_BUILT-b12d07c hilde_unit_NOT_BUILT-b12d07c)
-endif()

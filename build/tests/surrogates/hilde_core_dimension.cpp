@@ -1,1 +1,0 @@
-#include <hilde/core/dimension.hpp>

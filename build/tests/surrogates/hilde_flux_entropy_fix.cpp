@@ -1,1 +1,0 @@
-#include <hilde/flux/entropy_fix.hpp>

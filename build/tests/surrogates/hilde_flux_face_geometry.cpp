@@ -1,1 +1,0 @@
-#include <hilde/flux/face_geometry.hpp>

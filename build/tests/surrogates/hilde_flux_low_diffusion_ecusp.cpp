@@ -1,1 +1,0 @@
-#include <hilde/flux/low_diffusion_ecusp.hpp>

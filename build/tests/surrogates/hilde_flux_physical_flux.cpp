@@ -1,1 +1,0 @@
-#include <hilde/flux/physical_flux.hpp>

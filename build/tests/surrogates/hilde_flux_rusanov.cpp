@@ -1,1 +1,0 @@
-#include <hilde/flux/rusanov.hpp>

@@ -1,1 +1,0 @@
-#include <hilde/fwd.hpp>

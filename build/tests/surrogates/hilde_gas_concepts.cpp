@@ -1,1 +1,0 @@
-#include <hilde/gas/concepts.hpp>

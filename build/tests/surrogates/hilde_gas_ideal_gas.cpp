@@ -1,1 +1,0 @@
-#include <hilde/gas/ideal_gas.hpp>

@@ -1,1 +1,0 @@
-#include <hilde/gas/reference_state.hpp>

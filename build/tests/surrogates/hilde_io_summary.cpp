@@ -1,1 +1,0 @@
-#include <hilde/io/summary.hpp>

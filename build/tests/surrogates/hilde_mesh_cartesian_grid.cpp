@@ -1,1 +1,0 @@
-#include <hilde/mesh/cartesian_grid.hpp>

@@ -1,1 +1,0 @@
-#include <hilde/parallel/for_each.hpp>

@@ -1,1 +1,0 @@
-#include <hilde/reconstruction/weno5z.hpp>

@@ -1,1 +1,0 @@
-#include <hilde/solver/block_field.hpp>

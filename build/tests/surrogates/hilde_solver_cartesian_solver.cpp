@@ -1,1 +1,0 @@
-#include <hilde/solver/cartesian_solver.hpp>

@@ -1,1 +1,0 @@
-#include <hilde/time/ssp_rk3.hpp>

@@ -1,1 +1,0 @@
-#include <hilde/version.hpp>
