@@ -74,7 +74,9 @@ class CartesianSolver {
   /// (n_gauss = 1: point values at cell centres). Checks that every cell is physical.
   template <class Fn>
   void set_cell_averages(Fn&& f, int n_gauss = 4) {
-    const auto [xg, wg] = gauss_legendre(n_gauss);
+    const auto rule = gauss_legendre(n_gauss);
+    const std::vector<Real>& xg = rule.first;
+    const std::vector<Real>& wg = rule.second;
     for_each_cell<D>(m_grid.cells(), [&](const CellIndex& i) {
       const Vector xc = m_grid.center(i);
       Conserved sum = Conserved::Zero();
