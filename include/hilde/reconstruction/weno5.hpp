@@ -43,6 +43,56 @@ inline Real ipow(Real x, int p) {
   for (int k = 1; k < p; ++k) r *= x;
   return r;
 }
+
+/// Jiang-Shu edge values of N independent 5-cell windows at once: out[l] is the value at the
+/// right edge of the middle cell of {a, b, c, d, e}[l] (Q_{c-2..c+2} of lane l). Each lane does
+/// exactly the operations of Weno5::edge_value in the same order (weno5_candidates, then
+/// weights_of with ipow unrolled for the compile-time exponent P), so the result is bitwise the
+/// same; written lane by lane so that the compiler turns the loops into SIMD code. WENO5 is
+/// bounded by its 7 divisions per edge value, and packed divisions cost about as much as scalar
+/// ones, so this is where batching the variables of a stencil pays (docs/performance.md).
+template <int P, std::size_t N>
+inline void weno5_edge_values(const std::array<Real, N>& a, const std::array<Real, N>& b,
+                              const std::array<Real, N>& c, const std::array<Real, N>& d,
+                              const std::array<Real, N>& e, Real eps, std::array<Real, N>& out) {
+  constexpr Real k13_12 = 13.0 / 12.0;
+  constexpr Real c0 = 0.1, c1 = 0.6, c2 = 0.3;  // Weno5::linear_weights
+  for (std::size_t l = 0; l < N; ++l) {
+    const Real q0 = (2.0 * a[l] - 7.0 * b[l] + 11.0 * c[l]) / 6.0;
+    const Real q1 = (-b[l] + 5.0 * c[l] + 2.0 * d[l]) / 6.0;
+    const Real q2 = (2.0 * c[l] + 5.0 * d[l] - e[l]) / 6.0;
+    const Real t0 = a[l] - 2.0 * b[l] + c[l], u0 = a[l] - 4.0 * b[l] + 3.0 * c[l];
+    const Real t1 = b[l] - 2.0 * c[l] + d[l], u1 = b[l] - d[l];
+    const Real t2 = c[l] - 2.0 * d[l] + e[l], u2 = 3.0 * c[l] - 4.0 * d[l] + e[l];
+    Real b0 = eps + (k13_12 * t0 * t0 + 0.25 * u0 * u0);
+    Real b1 = eps + (k13_12 * t1 * t1 + 0.25 * u1 * u1);
+    Real b2 = eps + (k13_12 * t2 * t2 + 0.25 * u2 * u2);
+    const Real x0 = b0, x1 = b1, x2 = b2;  // (eps + IS_k)^P, multiplied as ipow does
+    for (int k = 1; k < P; ++k) {
+      b0 *= x0;
+      b1 *= x1;
+      b2 *= x2;
+    }
+    const Real al0 = c0 / b0, al1 = c1 / b1, al2 = c2 / b2;
+    const Real inv = 1.0 / (al0 + al1 + al2);
+    out[l] = (al0 * inv) * q0 + (al1 * inv) * q1 + (al2 * inv) * q2;
+  }
+}
+
+/// The same for a run-time exponent p (1..4): dispatches to the compile-time one, so that no
+/// loop is left around the products. Used by Weno5::face_values and the residual loop, which
+/// reconstructs all variables of a stencil, both sides, in one call.
+template <std::size_t N>
+inline void weno5_edge_values(Real eps, int p, const std::array<Real, N>& a, const std::array<Real, N>& b,
+                              const std::array<Real, N>& c, const std::array<Real, N>& d,
+                              const std::array<Real, N>& e, std::array<Real, N>& out) {
+  switch (p) {
+    case 1: weno5_edge_values<1>(a, b, c, d, e, eps, out); break;
+    case 2: weno5_edge_values<2>(a, b, c, d, e, eps, out); break;
+    case 3: weno5_edge_values<3>(a, b, c, d, e, eps, out); break;
+    default: weno5_edge_values<4>(a, b, c, d, e, eps, out); break;
+  }
+}
 }  // namespace detail
 
 /// Jiang-Shu WENO5 on the conservative variables.
@@ -77,8 +127,11 @@ class Weno5 {
 
   [[nodiscard]] FacePair<Real> face_values(std::span<const Real, 6> s) const {
     // s = Q_{i-2} .. Q_{i+3}; face i+1/2. Left: right edge of cell i. Right: left edge of
-    // cell i+1, i.e. the mirrored stencil.
-    return {edge_value(s[0], s[1], s[2], s[3], s[4]), edge_value(s[5], s[4], s[3], s[2], s[1])};
+    // cell i+1, i.e. the mirrored stencil. Both at once (2 lanes); same values as
+    // {edge_value(s[0], .., s[4]), edge_value(s[5], .., s[1])}.
+    std::array<Real, 2> out;
+    detail::weno5_edge_values(m_eps, m_p, {s[0], s[5]}, {s[1], s[4]}, {s[2], s[3]}, {s[3], s[2]}, {s[4], s[1]}, out);
+    return {out[0], out[1]};
   }
 
  private:
@@ -93,5 +146,7 @@ class Weno5 {
 };
 
 static_assert(Reconstruction<Weno5>);
+static_assert(Weno5::linear_weights[0] == 0.1 && Weno5::linear_weights[1] == 0.6 && Weno5::linear_weights[2] == 0.3,
+              "detail::weno5_edge_values hard-codes the linear weights");
 
 }  // namespace hilde::reconstruction

@@ -3,31 +3,83 @@
 // with F from a two-point flux applied to the reconstructed states along each grid line.
 // The loop is generic over the grid geometry (face area vectors, volumes), so the Cartesian
 // solver and the curvilinear multi-block solver share it.
+//
+// Performance notes (docs/performance.md, bench/solver/bench_residual.cpp): each line streams
+// its faces, keeping only the flux of the previous face (no per-line buffer, no allocation);
+// a geometry that declares `uniform = true` has its face and volume read once per line; WENO5
+// reconstructs all variables and both sides of a stencil in one batched call. None of this
+// changes an operation: the results are bitwise those of the plain per-face, per-variable loop.
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
-#include <vector>
+#include <type_traits>
 
 #include "hilde/core/types.hpp"
 #include "hilde/flux/face_geometry.hpp"
 #include "hilde/parallel/for_each.hpp"
 #include "hilde/reconstruction/concepts.hpp"
+#include "hilde/reconstruction/weno5.hpp"
 #include "hilde/solver/block_field.hpp"
 
 namespace hilde::solver {
 
-/// Reconstructs every component of a state stencil: `cells[m]` points at the state of stencil
-/// cell m (m = 0..stencil_size-1, face between m = k-1 and m = k).
+namespace detail {
+/// Geometry whose face(d, i) and volume(i) do not depend on i (it declares `uniform = true`).
+template <class Geometry>
+concept UniformGeometry = requires { requires Geometry::uniform; };
+
+/// Number of components of State when it is known at compile time (Eigen fixed-size), else 0.
+template <class State>
+constexpr int fixed_size() {
+  if constexpr (requires { State::SizeAtCompileTime; })
+    return State::SizeAtCompileTime > 0 ? static_cast<int>(State::SizeAtCompileTime) : 0;
+  else
+    return 0;
+}
+
+/// WENO5 of all N components of a 6-cell stencil, both sides, as 2N lanes of one call: lane v
+/// is the right edge of stencil cell 2 (left state), lane N + v the left edge of stencil cell 3
+/// (right state), i.e. exactly the two edge_value calls of Weno5::face_values per component.
+template <int N, class State>
+void weno5_states(const reconstruction::Weno5& r, const Real* first, Index stride, State& left, State& right) {
+  std::array<Real, 2 * N> a, b, c, d, e, out;
+  for (int v = 0; v < N; ++v) {
+    a[v] = first[v];
+    b[v] = first[stride + v];
+    c[v] = first[2 * stride + v];
+    d[v] = first[3 * stride + v];
+    e[v] = first[4 * stride + v];
+    a[N + v] = first[5 * stride + v];  // mirrored window Q_{i+3} .. Q_{i-1}
+    b[N + v] = first[4 * stride + v];
+    c[N + v] = first[3 * stride + v];
+    d[N + v] = first[2 * stride + v];
+    e[N + v] = first[stride + v];
+  }
+  reconstruction::detail::weno5_edge_values(r.epsilon(), r.exponent(), a, b, c, d, e, out);
+  for (int v = 0; v < N; ++v) {
+    left[v] = out[v];
+    right[v] = out[N + v];
+  }
+}
+}  // namespace detail
+
+/// Reconstructs every component of a state stencil: stencil cell m (m = 0..stencil_size-1, face
+/// between m = k-1 and m = k) starts at `first + m * stride`, its components are contiguous.
 template <reconstruction::Reconstruction R, class State>
 void reconstruct_states(const R& r, const Real* first, Index stride, State& left, State& right) {
   constexpr int ns = R::stencil_size;
-  std::array<Real, ns> s;
-  for (int v = 0; v < static_cast<int>(left.size()); ++v) {
-    for (int m = 0; m < ns; ++m) s[m] = first[m * stride + v];
-    const auto fp = r.face_values(std::span<const Real, ns>(s));
-    left[v] = fp.left;
-    right[v] = fp.right;
+  constexpr int nv = detail::fixed_size<State>();
+  if constexpr (std::is_same_v<R, reconstruction::Weno5> && nv > 0) {
+    detail::weno5_states<nv>(r, first, stride, left, right);
+  } else {
+    std::array<Real, ns> s;
+    for (int v = 0; v < static_cast<int>(left.size()); ++v) {
+      for (int m = 0; m < ns; ++m) s[m] = first[m * stride + v];
+      const auto fp = r.face_values(std::span<const Real, ns>(s));
+      left[v] = fp.left;
+      right[v] = fp.right;
+    }
   }
 }
 
@@ -57,24 +109,39 @@ void add_inviscid_residual(const BlockField<D>& u, BlockField<D>& rhs, const Geo
         rem /= tn[a];
       }
       i[d] = 0;
-      std::vector<Conserved> face_flux(static_cast<std::size_t>(n + 1));
       const Real* base = u.cell(i);
-      Conserved ql, qr;
-      for (Index f = 0; f <= n; ++f) {
-        // face f lies between interior cells f-1 and f
-        const Real* first = base + (f - k) * sd;
-        reconstruct_states(recon, first, sd, ql, qr);
-        std::array<Index, D> fi = i;
-        fi[d] = f;
-        face_flux[static_cast<std::size_t>(f)] = flux(ql, qr, geometry.face(d, fi), gas);
-      }
       Real* out = rhs.cell(i);
-      for (Index c = 0; c < n; ++c) {
-        std::array<Index, D> ci = i;
-        ci[d] = c;
-        const Real inv_v = 1.0 / geometry.volume(ci);
-        Eigen::Map<Conserved> r(out + c * sd);
-        r -= inv_v * (face_flux[static_cast<std::size_t>(c + 1)] - face_flux[static_cast<std::size_t>(c)]);
+      Conserved ql, qr;
+      // Face f lies between interior cells f-1 and f; its stencil starts k cells before f.
+      // Cell c gets F_{c+1} - F_c as soon as F_{c+1} is known.
+      if constexpr (detail::UniformGeometry<Geometry>) {
+        // A local copy: loop-invariant and not aliased by the stores to rhs, so whatever the
+        // flux derives from the face alone (its area) can be computed once per line.
+        const flux::FaceGeometry<D> face = geometry.face(d, i);
+        const Real inv_v = 1.0 / geometry.volume(i);
+        reconstruct_states(recon, base - k * sd, sd, ql, qr);
+        Conserved f_low = flux(ql, qr, face, gas);
+        for (Index c = 0; c < n; ++c) {
+          reconstruct_states(recon, base + (c + 1 - k) * sd, sd, ql, qr);
+          const Conserved f_high = flux(ql, qr, face, gas);
+          Eigen::Map<Conserved> r(out + c * sd);
+          r -= inv_v * (f_high - f_low);
+          f_low = f_high;
+        }
+      } else {
+        std::array<Index, D> fi = i;
+        reconstruct_states(recon, base - k * sd, sd, ql, qr);
+        Conserved f_low = flux(ql, qr, geometry.face(d, fi), gas);
+        for (Index c = 0; c < n; ++c) {
+          fi[d] = c + 1;
+          reconstruct_states(recon, base + (c + 1 - k) * sd, sd, ql, qr);
+          const Conserved f_high = flux(ql, qr, geometry.face(d, fi), gas);
+          fi[d] = c;
+          const Real inv_v = 1.0 / geometry.volume(fi);
+          Eigen::Map<Conserved> r(out + c * sd);
+          r -= inv_v * (f_high - f_low);
+          f_low = f_high;
+        }
       }
     });
   }

@@ -1,0 +1,121 @@
+// Inviscid interface fluxes alone, then WENO5 reconstruction and flux together, on 2D ideal-gas
+// states (4 conserved variables) through a static Cartesian face (normal e_x * h, l_t = 0, as in
+// the 512 x 512 residual benchmark). BM_InviscidFlux<F> evaluates F on 4096 precomputed pairs of
+// deterministic random subsonic states (rho, p in [0.5, 2], |u_d| <= 0.3, so |M| < 0.75 with
+// both signs of the normal velocity), i.e. the flux kernel including its two conversions to
+// primitive variables. BM_Weno5Flux<F> reconstructs the left and right states of every
+// interface of a grid line from the cell averages (solver::reconstruct_states, all 4 variables)
+// and applies F: the per-interface work of the residual without its loop and update overhead.
+// Both report time per interface.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "hilde/flux/low_diffusion_ecusp.hpp"
+#include "hilde/flux/roe.hpp"
+#include "hilde/flux/rusanov.hpp"
+#include "hilde/gas/ideal_gas.hpp"
+#include "hilde/reconstruction/weno5.hpp"
+#include "hilde/solver/residual.hpp"
+
+namespace {
+
+using hilde::Index;
+using hilde::Real;
+using G = hilde::gas::IdealGas<2>;
+using Conserved = G::Conserved;
+constexpr int nv = G::n_vars;
+constexpr Index n_faces = 4096;
+
+/// Time per item as a user counter, shown in seconds ("25.1n" = 25.1 ns per item); based on CPU
+/// time, like items_per_second.
+benchmark::Counter per_item(hilde::Index n) {
+  return benchmark::Counter(static_cast<double>(n),
+                            benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+hilde::flux::FaceGeometry<2> cartesian_face() {
+  hilde::flux::FaceGeometry<2> f;
+  f.normal << 1.0 / 512.0, 0.0;
+  f.lt = 0;
+  return f;
+}
+
+Conserved random_subsonic(std::mt19937_64& rng, const G& gas) {
+  std::uniform_real_distribution<Real> thermo(0.5, 2.0), vel(-0.3, 0.3);
+  G::Primitive w;
+  w.rho = thermo(rng);
+  w.p = thermo(rng);
+  w.u << vel(rng), vel(rng);
+  return gas.to_conserved(w);
+}
+
+template <class F>
+void BM_InviscidFlux(benchmark::State& state) {
+  const G gas(1.4);
+  const F flux{};
+  const auto face = cartesian_face();
+  std::mt19937_64 rng(12345);
+  std::vector<Conserved> ql(n_faces), qr(n_faces), out(n_faces);
+  for (Index f = 0; f < n_faces; ++f) {
+    ql[static_cast<std::size_t>(f)] = random_subsonic(rng, gas);
+    qr[static_cast<std::size_t>(f)] = random_subsonic(rng, gas);
+  }
+  for (auto _ : state) {
+    for (std::size_t f = 0; f < static_cast<std::size_t>(n_faces); ++f) out[f] = flux(ql[f], qr[f], face, gas);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * n_faces);
+  state.counters["ns_per_interface"] = per_item(n_faces);
+}
+BENCHMARK_TEMPLATE(BM_InviscidFlux, hilde::flux::LowDiffusionECusp);
+BENCHMARK_TEMPLATE(BM_InviscidFlux, hilde::flux::Roe);
+BENCHMARK_TEMPLATE(BM_InviscidFlux, hilde::flux::Rusanov);
+
+/// Cell averages of one grid line (n_faces + 5 cells, interleaved): a smooth subsonic profile
+/// with deterministic noise.
+std::vector<Real> line_states(const G& gas) {
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<Real> noise(-0.05, 0.05);
+  std::vector<Real> s;
+  for (Index i = 0; i < n_faces + 5; ++i) {
+    const Real x = 2 * M_PI * static_cast<Real>(i) / 64.0;
+    G::Primitive w;
+    w.rho = 1 + 0.3 * std::sin(x) + noise(rng);
+    w.u << 0.4 * std::cos(x) + noise(rng), 0.2 + noise(rng);
+    w.p = 1 + 0.2 * std::sin(x + 1) + noise(rng);
+    const Conserved q = gas.to_conserved(w);
+    for (int v = 0; v < nv; ++v) s.push_back(q[v]);
+  }
+  return s;
+}
+
+template <class F>
+void BM_Weno5Flux(benchmark::State& state) {
+  const G gas(1.4);
+  const F flux{};
+  const hilde::reconstruction::Weno5 weno;
+  const auto face = cartesian_face();
+  const auto s = line_states(gas);
+  std::vector<Conserved> out(n_faces);
+  for (auto _ : state) {
+    Conserved ql, qr;
+    for (Index f = 0; f < n_faces; ++f) {
+      hilde::solver::reconstruct_states(weno, s.data() + f * nv, nv, ql, qr);
+      out[static_cast<std::size_t>(f)] = flux(ql, qr, face, gas);
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * n_faces);
+  state.counters["ns_per_interface"] = per_item(n_faces);
+}
+BENCHMARK_TEMPLATE(BM_Weno5Flux, hilde::flux::LowDiffusionECusp);
+BENCHMARK_TEMPLATE(BM_Weno5Flux, hilde::flux::Roe);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,94 @@
+// WENO5 reconstruction alone: the left and right face values of all 4 conserved variables of a
+// 2D state at every interface of one grid line (6-cell stencil, 8 edge values per interface),
+// read from an interleaved (cell-major) array as the residual loop reads it. Reported as time
+// per interface. The states are deterministic random perturbations of a smooth profile, so the
+// nonlinear weights are neither all optimal nor all degenerate. BM_Weno5_PerVariable calls the
+// public scalar API (Weno5::face_values) variable by variable; BM_Weno5_AllVariables calls
+// solver::reconstruct_states, which is what the residual uses.
+#include <benchmark/benchmark.h>
+
+#include <array>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "hilde/gas/ideal_gas.hpp"
+#include "hilde/reconstruction/weno5.hpp"
+#include "hilde/solver/residual.hpp"
+
+namespace {
+
+using hilde::Index;
+using hilde::Real;
+using G = hilde::gas::IdealGas<2>;
+constexpr int nv = G::n_vars;
+constexpr Index n_faces = 1024;  // faces of one line; 1030 states = 32 KiB, stays in L1/L2
+
+/// Time per item as a user counter, shown in seconds ("25.1n" = 25.1 ns per item); based on CPU
+/// time, like items_per_second.
+benchmark::Counter per_item(hilde::Index n) {
+  return benchmark::Counter(static_cast<double>(n),
+                            benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+/// n_faces + 5 interleaved states (rho, rho u, rho v, rho E) along a line.
+std::vector<Real> line_states() {
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<Real> noise(-0.05, 0.05);
+  const G gas;
+  std::vector<Real> s;
+  for (Index i = 0; i < n_faces + 5; ++i) {
+    const Real x = 2 * M_PI * static_cast<Real>(i) / 64.0;
+    G::Primitive w;
+    w.rho = 1 + 0.3 * std::sin(x) + noise(rng);
+    w.u << 0.4 * std::cos(x) + noise(rng), 0.2 + noise(rng);
+    w.p = 1 + 0.2 * std::sin(x + 1) + noise(rng);
+    const G::Conserved q = gas.to_conserved(w);
+    for (int v = 0; v < nv; ++v) s.push_back(q[v]);
+  }
+  return s;
+}
+
+void BM_Weno5_PerVariable(benchmark::State& state) {
+  const auto s = line_states();
+  const hilde::reconstruction::Weno5 weno;
+  std::vector<Real> out(static_cast<std::size_t>(2 * nv * n_faces));
+  for (auto _ : state) {
+    for (Index f = 0; f < n_faces; ++f) {
+      const Real* first = s.data() + f * nv;
+      for (int v = 0; v < nv; ++v) {
+        std::array<Real, 6> st;
+        for (int m = 0; m < 6; ++m) st[static_cast<std::size_t>(m)] = first[m * nv + v];
+        const auto fp = weno.face_values(std::span<const Real, 6>(st));
+        out[static_cast<std::size_t>(2 * (nv * f + v))] = fp.left;
+        out[static_cast<std::size_t>(2 * (nv * f + v) + 1)] = fp.right;
+      }
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * n_faces);
+  state.counters["ns_per_interface"] = per_item(n_faces);
+}
+BENCHMARK(BM_Weno5_PerVariable);
+
+void BM_Weno5_AllVariables(benchmark::State& state) {
+  const auto s = line_states();
+  const hilde::reconstruction::Weno5 weno;
+  std::vector<G::Conserved> left(static_cast<std::size_t>(n_faces)), right(static_cast<std::size_t>(n_faces));
+  for (auto _ : state) {
+    for (Index f = 0; f < n_faces; ++f)
+      hilde::solver::reconstruct_states(weno, s.data() + f * nv, nv, left[static_cast<std::size_t>(f)],
+                                        right[static_cast<std::size_t>(f)]);
+    benchmark::DoNotOptimize(left.data());
+    benchmark::DoNotOptimize(right.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * n_faces);
+  state.counters["ns_per_interface"] = per_item(n_faces);
+}
+BENCHMARK(BM_Weno5_AllVariables);
+
+}  // namespace
+
+BENCHMARK_MAIN();
