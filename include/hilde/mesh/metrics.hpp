@@ -1,0 +1,167 @@
+// Finite-volume metrics of a structured block: face area vectors (the paper's l, m, n of eq. 10,
+// |vector| = face area, pointing towards increasing index) and cell volumes, computed so that the
+// face vectors of every cell close exactly (up to round-off): a uniform flow has zero residual.
+// 2D: the face vector is the edge rotated by -90 deg; 3D: half the cross product of the diagonals
+// of the (bilinear) face; volumes by the shoelace formula (2D) or the divergence theorem (3D).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "hilde/core/types.hpp"
+#include "hilde/flux/face_geometry.hpp"
+#include "hilde/mesh/structured_grid.hpp"
+
+namespace hilde::mesh {
+
+/// Thrown when a grid has a cell of non-positive volume (folded or left-handed).
+class FoldedGrid : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Face vectors and volumes of one structured block, in the geometry interface the residual loop
+/// uses (face(d, i): face at the low side of interior cell i along d, faces 0..n_d; volume(i)).
+template <int D>
+class CurvilinearGeometry {
+ public:
+  using Vector = Eigen::Matrix<Real, D, 1>;
+  using CellIndex = std::array<Index, D>;
+  static constexpr bool uniform = false;
+
+  explicit CurvilinearGeometry(const StructuredGrid<D>& g) : m_n(g.cells()) {
+    for (int d = 0; d < D; ++d) {
+      std::array<Index, D> fn = m_n;
+      fn[d] += 1;
+      m_face_shape[d] = fn;
+      Index count = 1;
+      for (int a = 0; a < D; ++a) count *= fn[a];
+      m_faces[d].resize(static_cast<std::size_t>(count));
+      for_each(fn, [&](const CellIndex& f) { m_faces[d][flat(fn, f)].normal = face_vector(g, d, f); });
+    }
+    m_volume.resize(static_cast<std::size_t>(g.total_cells()));
+    m_centroid.resize(m_volume.size());
+    for_each(m_n, [&](const CellIndex& c) {
+      const std::size_t k = flat(m_n, c);
+      m_volume[k] = cell_volume(g, c);
+      m_centroid[k] = cell_centroid(g, c);
+      if (!(m_volume[k] > 0)) {
+        std::ostringstream os;
+        os << "grid cell (";
+        for (int d = 0; d < D; ++d) os << (d ? ", " : "") << c[d];
+        os << ") has non-positive volume " << m_volume[k] << ": the grid is folded or left-handed";
+        throw FoldedGrid(os.str());
+      }
+    });
+  }
+
+  [[nodiscard]] const flux::FaceGeometry<D>& face(int d, const CellIndex& f) const {
+    return m_faces[d][flat(m_face_shape[d], f)];
+  }
+  [[nodiscard]] flux::FaceGeometry<D>& face(int d, const CellIndex& f) { return m_faces[d][flat(m_face_shape[d], f)]; }
+  [[nodiscard]] Real volume(const CellIndex& c) const { return m_volume[flat(m_n, c)]; }
+  [[nodiscard]] const Vector& centroid(const CellIndex& c) const { return m_centroid[flat(m_n, c)]; }
+  [[nodiscard]] const std::array<Index, D>& cells() const { return m_n; }
+
+  /// Largest |sum of outward face vectors| of a cell relative to its largest face area.
+  [[nodiscard]] Real max_closure_defect() const {
+    Real worst = 0;
+    for_each(m_n, [&](const CellIndex& c) {
+      Vector s = Vector::Zero();
+      Real amax = 0;
+      for (int d = 0; d < D; ++d) {
+        CellIndex hi = c;
+        hi[d] += 1;
+        s += face(d, hi).normal - face(d, c).normal;
+        amax = std::max({amax, face(d, hi).area(), face(d, c).area()});
+      }
+      worst = std::max(worst, s.norm() / amax);
+    });
+    return worst;
+  }
+
+ private:
+  template <class F>
+  static void for_each(const std::array<Index, D>& n, F&& f) {
+    CellIndex i{};
+    if constexpr (D == 2) {
+      for (i[0] = 0; i[0] < n[0]; ++i[0])
+        for (i[1] = 0; i[1] < n[1]; ++i[1]) f(i);
+    } else {
+      for (i[0] = 0; i[0] < n[0]; ++i[0])
+        for (i[1] = 0; i[1] < n[1]; ++i[1])
+          for (i[2] = 0; i[2] < n[2]; ++i[2]) f(i);
+    }
+  }
+  static std::size_t flat(const std::array<Index, D>& n, const CellIndex& i) {
+    Index o = 0;
+    for (int d = 0; d < D; ++d) o = o * n[d] + i[d];
+    return static_cast<std::size_t>(o);
+  }
+  static CellIndex plus(CellIndex i, int a, Index s = 1) {
+    i[a] += s;
+    return i;
+  }
+
+  static Vector face_vector(const StructuredGrid<D>& g, int d, const CellIndex& f) {
+    if constexpr (D == 2) {
+      const int a = 1 - d;  // the face spans axis a
+      const Vector t = g.node(plus(f, a)) - g.node(f);
+      // d = 0: (t_y, -t_x); d = 1: (-t_y, t_x): both point towards increasing index
+      return d == 0 ? Vector(t[1], -t[0]) : Vector(-t[1], t[0]);
+    } else {
+      const int a = (d + 1) % 3, b = (d + 2) % 3;
+      const Vector p00 = g.node(f), p10 = g.node(plus(f, a)), p01 = g.node(plus(f, b)),
+                   p11 = g.node(plus(plus(f, a), b));
+      return 0.5 * (p11 - p00).cross(p01 - p10);
+    }
+  }
+
+  static Vector cell_centroid(const StructuredGrid<D>& g, const CellIndex& c) {
+    Vector s = Vector::Zero();
+    for (int m = 0; m < (1 << D); ++m) {
+      CellIndex n = c;
+      for (int d = 0; d < D; ++d) n[d] += (m >> d) & 1;
+      s += g.node(n);
+    }
+    return s / static_cast<Real>(1 << D);
+  }
+
+  Real cell_volume(const StructuredGrid<D>& g, const CellIndex& c) const {
+    if constexpr (D == 2) {
+      const Vector d1 = g.node(plus(plus(c, 0), 1)) - g.node(c);
+      const Vector d2 = g.node(plus(c, 1)) - g.node(plus(c, 0));
+      return 0.5 * (d1[0] * d2[1] - d1[1] * d2[0]);
+    } else {
+      // V = 1/3 sum_faces xbar_f . S_f (outward), relative to the cell's first node for accuracy
+      const Vector origin = g.node(c);
+      Real v = 0;
+      for (int d = 0; d < 3; ++d) {
+        const int a = (d + 1) % 3, b = (d + 2) % 3;
+        for (int side = 0; side < 2; ++side) {
+          const CellIndex f = plus(c, d, side);
+          const Vector xbar =
+              0.25 * (g.node(f) + g.node(plus(f, a)) + g.node(plus(f, b)) + g.node(plus(plus(f, a), b))) - origin;
+          const Vector s = face_vector(g, d, f);
+          v += (side ? 1.0 : -1.0) * xbar.dot(s);
+        }
+      }
+      return v / 3.0;
+    }
+  }
+
+  std::array<Index, D> m_n;
+  std::array<std::array<Index, D>, D> m_face_shape{};
+  std::array<std::vector<flux::FaceGeometry<D>>, D> m_faces;
+  std::vector<Real> m_volume;
+  std::vector<Vector> m_centroid;
+};
+
+}  // namespace hilde::mesh
