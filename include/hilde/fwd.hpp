@@ -3,7 +3,7 @@
 
 namespace hilde {
 namespace gas {
-template <int D, int S>
+template <int D, int S = 0>
 class IdealGas;
 }
 namespace reconstruction {

@@ -8,6 +8,7 @@
 
 #include "hilde/core/assert.hpp"
 #include "hilde/core/types.hpp"
+#include "hilde/fwd.hpp"
 #include "hilde/gas/concepts.hpp"
 #include "hilde/gas/state_layout.hpp"
 
@@ -25,7 +26,7 @@ struct Primitive {
 /// Ideal gas with ratio of specific heats gamma (> 1).
 /// \tparam D space dimension
 /// \tparam S number of transported scalars carried in the state
-template <int D, int S = 0>
+template <int D, int S>
 class IdealGas {
  public:
   using layout = StateLayout<D, S>;

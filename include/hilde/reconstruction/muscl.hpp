@@ -1,5 +1,5 @@
 // MUSCL (van Leer 1979, doi:10.1016/0021-9991(79)90145-1): piecewise-linear reconstruction
-// with a slope limiter; face value = Q_i +/- phi(r)/2 (Q_{i+1} - Q_i) form, kappa = -1 (Fromm-free).
+// with a limited slope s_i = phi(Q_i - Q_{i-1}, Q_{i+1} - Q_i); face values Q_i + s_i/2, Q_{i+1} - s_{i+1}/2.
 #pragma once
 
 #include <algorithm>

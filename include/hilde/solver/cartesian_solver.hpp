@@ -22,6 +22,8 @@
 #include "hilde/solver/boundary.hpp"
 #include "hilde/solver/errors.hpp"
 #include "hilde/solver/residual.hpp"
+#include "hilde/solver/residual_form.hpp"
+#include "hilde/solver/residual_transverse.hpp"
 #include "hilde/time/concepts.hpp"
 #include "hilde/time/ssp_rk3.hpp"
 
@@ -41,7 +43,9 @@ struct CartesianOptions {
 /// \tparam F inviscid flux policy
 /// \tparam T explicit time scheme
 /// \tparam S number of passive transported scalars
-template <int D, reconstruction::Reconstruction R, class F, class T = time::SspRk3, int S = 0>
+/// \tparam Form residual form: DimensionByDimension (the paper's) or TransverseCorrected (2D)
+template <int D, reconstruction::Reconstruction R, class F, class T = time::SspRk3, int S = 0,
+          class Form = DimensionByDimension>
   requires flux::InviscidFlux<F, gas::IdealGas<D, S>> && time::TimeScheme<T>
 class CartesianSolver {
  public:
@@ -56,12 +60,14 @@ class CartesianSolver {
   using CellIndex = std::array<Index, D>;
   static constexpr int dim = D;
   static constexpr int n_vars = gas_type::n_vars;
-  static constexpr int ghosts = reconstruction::ghost_layers<R>;
+  using residual_form_type = Form;
+  static constexpr int ghosts = std::max(reconstruction::ghost_layers<R>, Form::ghost_layers);
+  static_assert(!Form::multi_d_high_order || D <= 2, "TransverseCorrected is implemented for 1D and 2D blocks");
 
   CartesianSolver(const mesh::CartesianGrid<D>& grid, const std::array<BoundaryPair, D>& bcs, gas_type gas = gas_type{},
                   R recon = R{}, F flux = F{}, CartesianOptions options = {}, T scheme = T{})
       : m_grid(grid), m_geometry(grid), m_bcs(bcs), m_gas(gas), m_recon(recon), m_flux(flux), m_scheme(scheme),
-        m_options(options), m_u(grid.cells(), ghosts, n_vars), m_rhs(grid.cells(), ghosts, n_vars) {
+        m_options(options), m_u(grid.cells(), ghosts, n_vars) {
     m_options.validate();
     for (int d = 0; d < D; ++d)
       require((bcs[d].low == Boundary::periodic) == (bcs[d].high == Boundary::periodic),
@@ -151,7 +157,10 @@ class CartesianSolver {
   void residual(Field& u, Field& k) {
     fill_ghosts<D>(u, m_bcs, [](int d) { return gas_type::layout::mom(d); });
     std::fill(k.raw(), k.raw() + k.size(), 0.0);
-    add_inviscid_residual<D>(u, k, m_geometry, m_recon, m_flux, m_gas);
+    if constexpr (Form::multi_d_high_order && D == 2)
+      add_inviscid_residual_transverse(u, k, m_geometry, m_recon, m_flux, m_gas);
+    else
+      add_inviscid_residual<D>(u, k, m_geometry, m_recon, m_flux, m_gas);
   }
 
   // --- access -------------------------------------------------------------------------------
@@ -227,7 +236,7 @@ class CartesianSolver {
   [[no_unique_address]] F m_flux;
   [[no_unique_address]] T m_scheme;
   CartesianOptions m_options;
-  Field m_u, m_rhs, m_last_good;
+  Field m_u, m_last_good;
   std::array<Field, 3> m_work;
   Real m_time = 0;
   Index m_steps = 0;
