@@ -4,9 +4,26 @@
 // the split P+-(M) and the energy term p (Ubar +- Cbar)/2 that carries the grid speed.
 // Corrections and choices (docs/numerics.md): eq. 35 uses each side's own M and is only the
 // subsonic branch (|M| >= 1: fully upwind); see `upwind_supersonic_energy` for the energy term.
+//
+// Performance (docs/performance.md): the formula is written once, in lde_kernel, for a value type
+// T that is either Real (one face: operator()) or Real2 (two faces in the two lanes of a SIMD
+// register: detail::lde_faces, which the residual loop uses for faces of a common geometry).
+// A single face is latency bound (a chain of about 8 divisions and square roots); two faces per
+// instruction halve the divisions and double the work in flight. Lane j does exactly the
+// operations of the scalar version, so both give bitwise the same fluxes.
+
 #pragma once
 
+#include <array>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+
+#if defined(__GNUC__) && defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "hilde/core/types.hpp"
 #include "hilde/flux/concepts.hpp"
@@ -30,6 +47,124 @@ inline Real pressure_split(Real m, bool upper) {
   if (m >= 1) return 0;
   return 0.25 * (m - 1) * (m - 1) * (2 + m);
 }
+
+// --- element-wise helpers for one face (Real) ---------------------------------------------------
+template <class T>
+T splat(Real x) {
+  if constexpr (std::is_same_v<T, Real>)
+    return x;
+  else
+    return T{x, x};
+}
+inline Real select(bool c, Real a, Real b) { return c ? a : b; }
+inline Real abs_of(Real x) { return std::abs(x); }
+inline Real sqrt_of(Real x) { return std::sqrt(x); }
+inline Real split_plus(Real m) { return pressure_split(m, true); }
+inline Real split_minus(Real m) { return pressure_split(m, false); }
+
+// --- ... and for two faces side by side (Real2) -------------------------------------------------
+#if defined(__GNUC__)  // GCC and Clang vector extensions: SSE2 on x86-64, NEON on AArch64
+#define HILDE_LDE_TWO_LANES 1
+/// Two Reals in one SIMD register, lane j for face j. The arithmetic operators work lane by lane
+/// with IEEE rounding, so a lane computes exactly what the Real version computes; comparisons
+/// give a Mask2 (all bits set where true). Branches become bit-mask selects, which also keeps
+/// both lanes free of control flow.
+using Real2 = Real __attribute__((vector_size(2 * sizeof(Real))));
+using Mask2 = std::int64_t __attribute__((vector_size(2 * sizeof(Real))));
+inline Real2 select(Mask2 c, Real2 a, Real2 b) { return (Real2)((c & (Mask2)a) | (~c & (Mask2)b)); }
+inline Real2 abs_of(Real2 x) { return (Real2)((Mask2)x & std::numeric_limits<std::int64_t>::max()); }
+inline Real2 sqrt_of(Real2 x) {
+#if defined(__SSE2__)
+  return (Real2)_mm_sqrt_pd((__m128d)x);  // correctly rounded, as std::sqrt
+#else
+  return Real2{std::sqrt(x[0]), std::sqrt(x[1])};
+#endif
+}
+inline Real2 sign0(Real2 x) { return select(x > 0.0, splat<Real2>(1), select(x < 0.0, splat<Real2>(-1), splat<Real2>(0))); }
+inline Real2 split_plus(Real2 m) {  // pressure_split(m, true), lane by lane
+  return select(m >= 1.0, splat<Real2>(1), select(m <= -1.0, splat<Real2>(0), 0.25 * (m + 1) * (m + 1) * (2 - m)));
+}
+inline Real2 split_minus(Real2 m) {  // pressure_split(m, false), lane by lane
+  return select(m <= -1.0, splat<Real2>(1), select(m >= 1.0, splat<Real2>(0), 0.25 * (m - 1) * (m - 1) * (2 + m)));
+}
+#endif
+
+/// LDE flux (eq. 27-35) of the conserved states ql, qr (component v in ql[v]) through `face`;
+/// T = Real for one face, Real2 for two faces with the same geometry. The primitive variables
+/// are those of IdealGas::to_primitive and sound_speed, written out with the same operations in
+/// the same order so that they work on T.
+template <class T, int D, int S>
+std::array<T, D + 2 + S> lde_kernel(bool upwind_supersonic_energy, const std::array<T, D + 2 + S>& ql,
+                                    const std::array<T, D + 2 + S>& qr, const FaceGeometry<D>& face, Real gamma) {
+  using L = gas::StateLayout<D, S>;
+  struct Side {
+    T rho, inv, p, c, e;  // c: sound speed times face area (C, eq. 31); e: specific total energy
+    std::array<T, D> u;
+    std::array<T, S> phi;
+  };
+  const Real area = face.area();
+  auto side = [&](const std::array<T, D + 2 + S>& q) {
+    Side w;
+    w.rho = q[L::rho];
+    w.inv = 1.0 / w.rho;
+    T uu = T{};  // |u|^2, summed in the order of Eigen's squaredNorm
+    for (int d = 0; d < D; ++d) {
+      w.u[d] = q[L::mom(d)] * w.inv;
+      uu = d == 0 ? w.u[d] * w.u[d] : uu + w.u[d] * w.u[d];
+    }
+    w.p = (gamma - 1.0) * (q[L::energy] - 0.5 * w.rho * uu);
+    for (int k = 0; k < S; ++k) w.phi[k] = q[L::scalar(k)] * w.inv;
+    w.c = sqrt_of(gamma * w.p / w.rho) * area;
+    w.e = q[L::energy] / w.rho;
+    return w;
+  };
+  const Side wl = side(ql), wr = side(qr);
+  const T cl = wl.c, cr = wr.c;
+  const T ch = 0.5 * (cl + cr);  // C_1/2
+  T ubar_l = face.normal[0] * wl.u[0], ubar_r = face.normal[0] * wr.u[0];  // eq. 29
+  for (int d = 1; d < D; ++d) {
+    ubar_l = ubar_l + face.normal[d] * wl.u[d];
+    ubar_r = ubar_r + face.normal[d] * wr.u[d];
+  }
+  const T ul = face.lt + ubar_l, ur = face.lt + ubar_r;  // eq. 28
+  const T ml = ul / ch, mr = ur / ch;
+
+  const T alpha_l = 0.5 * (1.0 + sign0(ml));
+  const T alpha_r = 0.5 * (1.0 - sign0(mr));
+  const T beta_l = select(abs_of(ml) < 1.0, splat<T>(-1), splat<T>(0));  // -max(0, 1 - int|M|)
+  const T beta_r = select(abs_of(mr) < 1.0, splat<T>(-1), splat<T>(0));
+  const T ml_p = 0.25 * (ml + 1.0) * (ml + 1.0), ml_m = -0.25 * (ml - 1.0) * (ml - 1.0);
+  const T mr_p = 0.25 * (mr + 1.0) * (mr + 1.0), mr_m = -0.25 * (mr - 1.0) * (mr - 1.0);
+  const T sgn_avg = sign0(0.5 * (ml + mr));
+  const T delta_p = 0.5 * (1.0 + sgn_avg), delta_m = 0.5 * (1.0 - sgn_avg);
+  const T m_half = beta_l * delta_p * ml_m - beta_r * delta_m * mr_p;
+  // Phi = (rho C^2)_R / (rho C^2)_L = p_R / p_L for an ideal gas: keeps contacts exact.
+  const T phi = (wr.rho * cr * cr) / (wl.rho * cl * cl);
+  const T m_half_p = m_half * (cr + cl * phi) / (cr + cl);
+  const T m_half_m = m_half * (cl + cr / phi) / (cr + cl);
+  const T c_plus = alpha_l * (1.0 + beta_l) * ml - beta_l * ml_p - m_half_p;
+  const T c_minus = alpha_r * (1.0 + beta_r) * mr - beta_r * mr_m + m_half_m;
+
+  const T mass_l = ch * wl.rho * c_plus;  // C_1/2 rho_L C+
+  const T mass_r = ch * wr.rho * c_minus;
+
+  std::array<T, D + 2 + S> f;
+  f[L::rho] = mass_l + mass_r;
+  const T pl = split_plus(ml) * wl.p;
+  const T pr = split_minus(mr) * wr.p;
+  for (int d = 0; d < D; ++d) f[L::mom(d)] = mass_l * wl.u[d] + mass_r * wr.u[d] + (pl + pr) * face.normal[d];
+
+  const T cbar = ch - face.lt;  // eq. 34
+  T e_l = 0.5 * wl.p * (ubar_l + cbar);
+  T e_r = 0.5 * wr.p * (ubar_r - cbar);
+  if (upwind_supersonic_energy) {
+    e_l = select(ml >= 1.0, wl.p * ubar_l, select(ml <= -1.0, splat<T>(0), e_l));
+    e_r = select(mr <= -1.0, wr.p * ubar_r, select(mr >= 1.0, splat<T>(0), e_r));
+  }
+  f[L::energy] = mass_l * wl.e + mass_r * wr.e + e_l + e_r;
+  for (int k = 0; k < S; ++k) f[L::scalar(k)] = mass_l * wl.phi[k] + mass_r * wr.phi[k];
+  return f;
+}
 }  // namespace detail
 
 /// Zha's low-diffusion E-CUSP flux with grid speed (l_t, Ubar, Cbar) and extra scalars carried
@@ -47,59 +182,46 @@ struct LowDiffusionECusp {
                                                                    const typename gas::IdealGas<D, S>::Conserved& qr,
                                                                    const FaceGeometry<D>& face,
                                                                    const gas::IdealGas<D, S>& gas) const {
-    using G = gas::IdealGas<D, S>;
-    using L = typename G::layout;
-    const auto wl = gas.to_primitive(ql);
-    const auto wr = gas.to_primitive(qr);
-    const Real area = face.area();
-    const Real cl = gas.sound_speed(wl) * area;  // C_L, eq. 31
-    const Real cr = gas.sound_speed(wr) * area;
-    const Real ch = 0.5 * (cl + cr);             // C_1/2
-    const Real ubar_l = face.normal.dot(wl.u), ubar_r = face.normal.dot(wr.u);  // eq. 29
-    const Real ul = face.lt + ubar_l, ur = face.lt + ubar_r;                    // eq. 28
-    const Real ml = ul / ch, mr = ur / ch;
-
-    using detail::sign0;
-    const Real alpha_l = 0.5 * (1 + sign0(ml));
-    const Real alpha_r = 0.5 * (1 - sign0(mr));
-    const Real beta_l = std::abs(ml) < 1 ? -1.0 : 0.0;  // -max(0, 1 - int|M|)
-    const Real beta_r = std::abs(mr) < 1 ? -1.0 : 0.0;
-    const Real ml_p = 0.25 * (ml + 1) * (ml + 1), ml_m = -0.25 * (ml - 1) * (ml - 1);
-    const Real mr_p = 0.25 * (mr + 1) * (mr + 1), mr_m = -0.25 * (mr - 1) * (mr - 1);
-    const Real sgn_avg = sign0(0.5 * (ml + mr));
-    const Real delta_p = 0.5 * (1 + sgn_avg), delta_m = 0.5 * (1 - sgn_avg);
-    const Real m_half = beta_l * delta_p * ml_m - beta_r * delta_m * mr_p;
-    // Phi = (rho C^2)_R / (rho C^2)_L = p_R / p_L for an ideal gas: keeps contacts exact.
-    const Real phi = (wr.rho * cr * cr) / (wl.rho * cl * cl);
-    const Real m_half_p = m_half * (cr + cl * phi) / (cr + cl);
-    const Real m_half_m = m_half * (cl + cr / phi) / (cr + cl);
-    const Real c_plus = alpha_l * (1 + beta_l) * ml - beta_l * ml_p - m_half_p;
-    const Real c_minus = alpha_r * (1 + beta_r) * mr - beta_r * mr_m + m_half_m;
-
-    const Real mass_l = ch * wl.rho * c_plus;  // C_1/2 rho_L C+
-    const Real mass_r = ch * wr.rho * c_minus;
-    const Real el = ql[L::energy] / wl.rho, er = qr[L::energy] / wr.rho;
-
-    typename G::Conserved f;
-    f[L::rho] = mass_l + mass_r;
-    const Real pl = detail::pressure_split(ml, true) * wl.p;
-    const Real pr = detail::pressure_split(mr, false) * wr.p;
-    for (int d = 0; d < D; ++d) f[L::mom(d)] = mass_l * wl.u[d] + mass_r * wr.u[d] + (pl + pr) * face.normal[d];
-
-    const Real cbar = ch - face.lt;  // eq. 34
-    Real e_l = 0.5 * wl.p * (ubar_l + cbar);
-    Real e_r = 0.5 * wr.p * (ubar_r - cbar);
-    if (upwind_supersonic_energy) {
-      if (ml >= 1) e_l = wl.p * ubar_l;
-      else if (ml <= -1) e_l = 0;
-      if (mr <= -1) e_r = wr.p * ubar_r;
-      else if (mr >= 1) e_r = 0;
+    constexpr int nv = D + 2 + S;
+    std::array<Real, nv> a, b;
+    for (int v = 0; v < nv; ++v) {
+      a[v] = ql[v];
+      b[v] = qr[v];
     }
-    f[L::energy] = mass_l * el + mass_r * er + e_l + e_r;
-    for (int k = 0; k < S; ++k) f[L::scalar(k)] = mass_l * wl.phi[k] + mass_r * wr.phi[k];
-    return f;
+    const auto f = detail::lde_kernel<Real, D, S>(upwind_supersonic_energy, a, b, face, gas.gamma());
+    typename gas::IdealGas<D, S>::Conserved out;
+    for (int v = 0; v < nv; ++v) out[v] = f[v];
+    return out;
   }
 };
+
+namespace detail {
+/// LDE fluxes of N faces that share one geometry (faces along a line of a uniform grid):
+/// f[j] = lde(ql[j], qr[j], face, gas) for j < N, bitwise; two faces per kernel call where the
+/// compiler has vector extensions.
+template <int D, int S, int N>
+void lde_faces(const LowDiffusionECusp& lde, const typename gas::IdealGas<D, S>::Conserved* ql,
+               const typename gas::IdealGas<D, S>::Conserved* qr, const FaceGeometry<D>& face,
+               const gas::IdealGas<D, S>& gas, typename gas::IdealGas<D, S>::Conserved* f) {
+  int j = 0;
+#if defined(HILDE_LDE_TWO_LANES)
+  constexpr int nv = D + 2 + S;
+  for (; j + 2 <= N; j += 2) {
+    std::array<Real2, nv> a, b;
+    for (int v = 0; v < nv; ++v) {
+      a[v] = Real2{ql[j][v], ql[j + 1][v]};
+      b[v] = Real2{qr[j][v], qr[j + 1][v]};
+    }
+    const auto r = lde_kernel<Real2, D, S>(lde.upwind_supersonic_energy, a, b, face, gas.gamma());
+    for (int v = 0; v < nv; ++v) {
+      f[j][v] = r[v][0];
+      f[j + 1][v] = r[v][1];
+    }
+  }
+#endif
+  for (; j < N; ++j) f[j] = lde(ql[j], qr[j], face, gas);
+}
+}  // namespace detail
 
 static_assert(InviscidFlux<LowDiffusionECusp, gas::IdealGas<1>>);
 static_assert(InviscidFlux<LowDiffusionECusp, gas::IdealGas<2, 1>>);

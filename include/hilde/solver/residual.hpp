@@ -17,6 +17,8 @@
 
 #include "hilde/core/types.hpp"
 #include "hilde/flux/face_geometry.hpp"
+#include "hilde/flux/low_diffusion_ecusp.hpp"
+#include "hilde/gas/ideal_gas.hpp"
 #include "hilde/parallel/for_each.hpp"
 #include "hilde/reconstruction/concepts.hpp"
 #include "hilde/reconstruction/weno5.hpp"
@@ -60,6 +62,21 @@ void weno5_states(const reconstruction::Weno5& r, const Real* first, Index strid
   for (int v = 0; v < N; ++v) {
     left[v] = out[v];
     right[v] = out[N + v];
+  }
+}
+
+/// Faces per block in the streaming loop of a uniform geometry: the fluxes of a block are
+/// independent, which the LDE kernel evaluates side by side in SIMD lanes.
+inline constexpr int face_block = 4;
+
+/// Fluxes of B faces with a common geometry: out[j] = flux(ql[j], qr[j], face, gas), bitwise.
+template <int B, class F, class G, int D>
+void face_fluxes(const F& flux, const typename G::Conserved* ql, const typename G::Conserved* qr,
+                 const flux::FaceGeometry<D>& face, const G& gas, typename G::Conserved* out) {
+  if constexpr (std::is_same_v<F, flux::LowDiffusionECusp> && std::is_same_v<G, gas::IdealGas<D, G::n_scalars>>) {
+    flux::detail::lde_faces<D, G::n_scalars, B>(flux, ql, qr, face, gas, out);
+  } else {
+    for (int j = 0; j < B; ++j) out[j] = flux(ql[j], qr[j], face, gas);
   }
 }
 }  // namespace detail
@@ -121,7 +138,20 @@ void add_inviscid_residual(const BlockField<D>& u, BlockField<D>& rhs, const Geo
         const Real inv_v = 1.0 / geometry.volume(i);
         reconstruct_states(recon, base - k * sd, sd, ql, qr);
         Conserved f_low = flux(ql, qr, face, gas);
-        for (Index c = 0; c < n; ++c) {
+        Index c = 0;
+        // blocks of B faces c+1 .. c+B, closing cells c .. c+B-1
+        constexpr int B = detail::face_block;
+        for (; c + B <= n; c += B) {
+          std::array<Conserved, B> qlb, qrb, fb;
+          for (int j = 0; j < B; ++j) reconstruct_states(recon, base + (c + 1 + j - k) * sd, sd, qlb[j], qrb[j]);
+          detail::face_fluxes<B>(flux, qlb.data(), qrb.data(), face, gas, fb.data());
+          for (int j = 0; j < B; ++j) {
+            Eigen::Map<Conserved> r(out + (c + j) * sd);
+            r -= inv_v * (fb[j] - (j == 0 ? f_low : fb[j - 1]));
+          }
+          f_low = fb[B - 1];
+        }
+        for (; c < n; ++c) {
           reconstruct_states(recon, base + (c + 1 - k) * sd, sd, ql, qr);
           const Conserved f_high = flux(ql, qr, face, gas);
           Eigen::Map<Conserved> r(out + c * sd);
