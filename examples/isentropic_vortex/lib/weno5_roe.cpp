@@ -1,0 +1,14 @@
+// The WENO5 + Roe + SSP-RK3 solver of the vortex study, instantiated here once.
+#include "hilde/flux/roe.hpp"
+#include "hilde/reconstruction/weno5.hpp"
+#include "isentropic_vortex/lib/run_vortex_impl.hpp"
+
+template class hilde::solver::CartesianSolver<2, hilde::reconstruction::Weno5, hilde::flux::Roe>;
+
+namespace hilde::examples::detail {
+VortexRun run_vortex_weno5_roe(const VortexConfig& cfg) {
+  using Solver = solver::CartesianSolver<2, reconstruction::Weno5, flux::Roe>;
+  return run_vortex_with<Solver>(VortexScheme::weno5_roe, cfg,
+                                 reconstruction::Weno5(cfg.weno_epsilon, cfg.weno_exponent), flux::Roe{});
+}
+}  // namespace hilde::examples::detail
