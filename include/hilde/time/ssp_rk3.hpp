@@ -8,10 +8,11 @@
 
 #include "hilde/core/types.hpp"
 #include "hilde/time/concepts.hpp"
+#include "hilde/time/state_algebra.hpp"
 
 namespace hilde::time {
 
-/// SSP-RK3 on any state with `raw()` (pointer to Reals) and `size()`.
+/// SSP-RK3 on a flat or partitioned state (time/state_algebra.hpp).
 struct SspRk3 {
   static constexpr bool is_implicit = false;
   static constexpr int formal_order = 3;
@@ -26,25 +27,20 @@ struct SspRk3 {
     S& k = work[1];
     S& u1 = work[2];
     u0 = u;
-    const std::size_t n = u.size();
+    detail::ensure_layout(k, u);
+    detail::ensure_layout(u1, u);
     rhs(u0, k);
-    {
-      Real* a = u1.raw();
-      const Real *b = u0.raw(), *c = k.raw();
+    for_each_part([dt](std::size_t n, Real* a, const Real* b, const Real* c) {
       for (std::size_t m = 0; m < n; ++m) a[m] = b[m] + dt * c[m];
-    }
+    }, u1, u0, k);
     rhs(u1, k);
-    {
-      Real* a = u1.raw();
-      const Real *b = u0.raw(), *c = k.raw();
+    for_each_part([dt](std::size_t n, Real* a, const Real* b, const Real* c) {
       for (std::size_t m = 0; m < n; ++m) a[m] = 0.75 * b[m] + 0.25 * (a[m] + dt * c[m]);
-    }
+    }, u1, u0, k);
     rhs(u1, k);
-    {
-      Real* a = u.raw();
-      const Real *b = u0.raw(), *c = k.raw(), *e = u1.raw();
+    for_each_part([dt](std::size_t n, Real* a, const Real* b, const Real* c, const Real* e) {
       for (std::size_t m = 0; m < n; ++m) a[m] = (1.0 / 3.0) * b[m] + (2.0 / 3.0) * (e[m] + dt * c[m]);
-    }
+    }, u, u0, k, u1);
   }
 };
 
@@ -56,10 +52,11 @@ struct ForwardEuler {
   template <class S, class Rhs>
   void step(S& u, Real dt, Rhs&& rhs, std::array<S, 3>& work) const {
     S& k = work[1];
+    detail::ensure_layout(k, u);
     rhs(u, k);
-    Real* a = u.raw();
-    const Real* c = k.raw();
-    for (std::size_t m = 0; m < u.size(); ++m) a[m] += dt * c[m];
+    for_each_part([dt](std::size_t n, Real* a, const Real* c) {
+      for (std::size_t m = 0; m < n; ++m) a[m] += dt * c[m];
+    }, u, k);
   }
 };
 
