@@ -5,11 +5,16 @@ Reads the CSV files that `isentropic_vortex --csv-dir DIR` writes and produces
   docs/img/vortex_convergence.png  L1 and Linf density error vs h, reference slopes 2 and 5
   docs/img/vortex_density.png      density and its error after one period on one grid
 Run with Debian's /usr/bin/python3 (it has matplotlib):
-  /usr/bin/python3 docs/plots/plot_vortex.py --csv-dir /tmp/vortex --out-dir docs/img --n 80
+  /usr/bin/python3 docs/plots/plot_vortex.py --csv-dir /tmp/vortex --out-dir docs/img --n 80 \
+      [--probe-summary /tmp/vortex_cfl/summary.json]
+--probe-summary adds the runs of another study (its --summary JSON) as open markers, e.g. a
+CFL-only run on a finer grid than the default study affords.
 """
 import argparse
 import csv
+import json
 import os
+import re
 
 import matplotlib
 
@@ -33,6 +38,20 @@ def read_errors(path):
     return runs
 
 
+def read_summary(path, half_width=10.0):
+    runs = {}
+    with open(path) as f:
+        d = json.load(f)
+    for k, v in d.items():
+        m = re.fullmatch(r"vortex_(\w+?)_n(\d+)_l1_rho", k)
+        if m and v is not None:
+            key, n = m.group(1), int(m.group(2))
+            runs.setdefault(key, []).append((2 * half_width / n, v, d[f"vortex_{key}_n{n}_linf_rho"], n))
+    for k in runs:
+        runs[k].sort(key=lambda r: -r[0])
+    return runs
+
+
 def read_field(path):
     d = np.genfromtxt(path, delimiter=",", names=True)
     n = int(round(np.sqrt(d.size)))
@@ -47,7 +66,7 @@ def reference_slope(ax, h, e, p, label):
     ax.loglog(hh, e * (hh / min(h)) ** p, color="0.35", ls=":" if p == 2 else "-.", lw=1.4, label=label)
 
 
-def plot_convergence(runs, out):
+def plot_convergence(runs, out, probe=None):
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.4))
     for ax, col, name in zip(axes, (1, 2), ("L1", "Linf")):
         for key, rows in runs.items():
@@ -55,9 +74,13 @@ def plot_convergence(runs, out):
             h = [r[0] for r in rows]
             e = [r[col] for r in rows]
             ax.loglog(h, e, color=c, marker=m, ls=ls, label=LABELS.get(key, key))
+        for key, rows in (probe or {}).items():
+            c, m, _ = STYLE.get(key, ("k", "x", "-"))
+            ax.loglog([r[0] for r in rows], [r[col] for r in rows], color=c, marker=m, mfc="none", ms=9, ls=":",
+                      label=f"{LABELS.get(key, key)}, CFL-only probe")
         # reference slopes through the finest point of the first WENO scheme
         key = "weno5_lde" if "weno5_lde" in runs else next(iter(runs))
-        rows = runs[key]
+        rows = sorted(runs[key] + (probe or {}).get(key, []), key=lambda r: -r[0])
         h = [r[0] for r in rows]
         e_fine = rows[-1][col]
         reference_slope(ax, h, e_fine * 0.5, 2, "slope 2")
@@ -110,6 +133,7 @@ def plot_density(csv_dir, n, schemes, out, zoom=4.0):
         col, m, ls = STYLE.get(key, ("k", "x", "-"))
         axes[1, 0].plot(x[:, j], f[2][:, j], color=col, marker=m, ms=3, ls=ls, lw=1, label=LABELS.get(key, key))
     axes[1, 0].set_xlim(-zoom, zoom)
+    axes[1, 0].set_ylim(exact.min() - 0.65 * (exact.max() - exact.min()), exact.max() + 0.05)  # room for the legend
     axes[1, 0].set_title(f"density on y = {y[0, j]:.3g}", fontsize=9)
     axes[1, 0].set_xlabel("x")
     axes[1, 0].legend(fontsize=7, loc="lower right")
@@ -125,10 +149,12 @@ def main():
     ap.add_argument("--csv-dir", required=True, help="directory given to isentropic_vortex --csv-dir")
     ap.add_argument("--out-dir", default=os.path.join(os.path.dirname(__file__), "..", "img"))
     ap.add_argument("--n", type=int, default=80, help="grid of the density figure")
+    ap.add_argument("--probe-summary", help="summary JSON of an extra study, drawn with open markers")
     args = ap.parse_args()
     os.makedirs(args.out_dir, exist_ok=True)
     runs = read_errors(os.path.join(args.csv_dir, "vortex_errors.csv"))
-    plot_convergence(runs, os.path.join(args.out_dir, "vortex_convergence.png"))
+    probe = read_summary(args.probe_summary) if args.probe_summary else None
+    plot_convergence(runs, os.path.join(args.out_dir, "vortex_convergence.png"), probe)
     plot_density(args.csv_dir, args.n, [k for k in LABELS if k in runs], os.path.join(args.out_dir, "vortex_density.png"))
 
 
