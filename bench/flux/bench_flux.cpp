@@ -6,9 +6,12 @@
 // primitive variables. BM_Weno5Flux<F> reconstructs the left and right states of every
 // interface of a grid line from the cell averages (solver::reconstruct_states, all 4 variables)
 // and applies F: the per-interface work of the residual without its loop and update overhead.
-// Both report time per interface.
+// The *Block variants do what the residual loop does on a uniform grid (solver::detail): faces in
+// blocks of four (LDE: four faces per kernel call, in SIMD lanes) and, for WENO5, every cell
+// reconstructed once along the line. All variants give the same numbers. Time per interface.
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -75,6 +78,30 @@ BENCHMARK_TEMPLATE(BM_InviscidFlux, hilde::flux::LowDiffusionECusp);
 BENCHMARK_TEMPLATE(BM_InviscidFlux, hilde::flux::Roe);
 BENCHMARK_TEMPLATE(BM_InviscidFlux, hilde::flux::Rusanov);
 
+template <class F>
+void BM_InviscidFluxBlock(benchmark::State& state) {
+  const G gas(1.4);
+  const F flux{};
+  const auto face = cartesian_face();
+  constexpr int B = hilde::solver::detail::face_block;
+  std::mt19937_64 rng(12345);
+  std::vector<Conserved> ql(n_faces), qr(n_faces), out(n_faces);
+  for (Index f = 0; f < n_faces; ++f) {
+    ql[static_cast<std::size_t>(f)] = random_subsonic(rng, gas);
+    qr[static_cast<std::size_t>(f)] = random_subsonic(rng, gas);
+  }
+  for (auto _ : state) {
+    for (Index f = 0; f + B <= n_faces; f += B)
+      hilde::solver::detail::face_fluxes<B>(flux, ql.data() + f, qr.data() + f, face, gas, out.data() + f);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * n_faces);
+  state.counters["ns_per_interface"] = per_item(n_faces);
+}
+BENCHMARK_TEMPLATE(BM_InviscidFluxBlock, hilde::flux::LowDiffusionECusp);
+BENCHMARK_TEMPLATE(BM_InviscidFluxBlock, hilde::flux::Roe);
+
 /// Cell averages of one grid line (n_faces + 5 cells, interleaved): a smooth subsonic profile
 /// with deterministic noise.
 std::vector<Real> line_states(const G& gas) {
@@ -115,6 +142,32 @@ void BM_Weno5Flux(benchmark::State& state) {
 }
 BENCHMARK_TEMPLATE(BM_Weno5Flux, hilde::flux::LowDiffusionECusp);
 BENCHMARK_TEMPLATE(BM_Weno5Flux, hilde::flux::Roe);
+
+template <class F>
+void BM_Weno5FluxBlock(benchmark::State& state) {
+  const G gas(1.4);
+  const F flux{};
+  const hilde::reconstruction::Weno5 weno;
+  const auto face = cartesian_face();
+  const auto s = line_states(gas);
+  constexpr int B = hilde::solver::detail::face_block;
+  std::vector<Conserved> out(n_faces);
+  for (auto _ : state) {
+    // face f between cells f-1 and f; cell 0 of the line is stored at s[3 * nv]
+    hilde::solver::detail::LineStates<hilde::reconstruction::Weno5, Conserved> line{weno, s.data() + 3 * nv, nv};
+    std::array<Conserved, B> ql, qr;
+    for (Index f = 0; f + B <= n_faces; f += B) {
+      line.next<B>(f, ql.data(), qr.data());
+      hilde::solver::detail::face_fluxes<B>(flux, ql.data(), qr.data(), face, gas, out.data() + f);
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * n_faces);
+  state.counters["ns_per_interface"] = per_item(n_faces);
+}
+BENCHMARK_TEMPLATE(BM_Weno5FluxBlock, hilde::flux::LowDiffusionECusp);
+BENCHMARK_TEMPLATE(BM_Weno5FluxBlock, hilde::flux::Roe);
 
 }  // namespace
 

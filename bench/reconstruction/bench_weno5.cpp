@@ -4,7 +4,9 @@
 // per interface. The states are deterministic random perturbations of a smooth profile, so the
 // nonlinear weights are neither all optimal nor all degenerate. BM_Weno5_PerVariable calls the
 // public scalar API (Weno5::face_values) variable by variable; BM_Weno5_AllVariables calls
-// solver::reconstruct_states, which is what the residual uses.
+// solver::reconstruct_states face by face (both reconstruct two cells per face, one edge each);
+// BM_Weno5_Line walks the line as the residual loop does (solver::detail::LineStates): every
+// cell once, both edges, four cells per call. All three give the same numbers.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -88,6 +90,25 @@ void BM_Weno5_AllVariables(benchmark::State& state) {
   state.counters["ns_per_interface"] = per_item(n_faces);
 }
 BENCHMARK(BM_Weno5_AllVariables);
+
+void BM_Weno5_Line(benchmark::State& state) {
+  const auto s = line_states();
+  const hilde::reconstruction::Weno5 weno;
+  constexpr int B = hilde::solver::detail::face_block;
+  std::vector<G::Conserved> left(static_cast<std::size_t>(n_faces)), right(static_cast<std::size_t>(n_faces));
+  for (auto _ : state) {
+    // face f between cells f-1 and f; cell 0 of the line is stored at s[3 * nv]
+    hilde::solver::detail::LineStates<hilde::reconstruction::Weno5, G::Conserved> line{weno, s.data() + 3 * nv, nv};
+    for (Index f = 0; f + B <= n_faces; f += B)
+      line.next<B>(f, left.data() + f, right.data() + f);
+    benchmark::DoNotOptimize(left.data());
+    benchmark::DoNotOptimize(right.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * n_faces);
+  state.counters["ns_per_interface"] = per_item(n_faces);
+}
+BENCHMARK(BM_Weno5_Line);
 
 }  // namespace
 

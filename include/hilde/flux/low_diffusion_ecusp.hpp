@@ -19,7 +19,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <type_traits>
 
 #if defined(__GNUC__) && defined(__SSE2__)
 #include <emmintrin.h>
@@ -48,30 +47,29 @@ inline Real pressure_split(Real m, bool upper) {
   return 0.25 * (m - 1) * (m - 1) * (2 + m);
 }
 
-// --- element-wise helpers for one face (Real) ---------------------------------------------------
-template <class T>
-T splat(Real x) {
-  if constexpr (std::is_same_v<T, Real>)
-    return x;
-  else
-    return T{x, x};
-}
+// --- value types of the kernel --------------------------------------------------------------------
+// lde_kernel<T> runs on T = Real (one face), Real2 (two faces, one per lane of a SIMD register)
+// or Twice<T> (twice as many: two independent halves). A lane always performs exactly the
+// operations of the Real version, so every T gives bitwise the same fluxes.
+
 inline Real select(bool c, Real a, Real b) { return c ? a : b; }
 inline Real abs_of(Real x) { return std::abs(x); }
 inline Real sqrt_of(Real x) { return std::sqrt(x); }
 inline Real split_plus(Real m) { return pressure_split(m, true); }
 inline Real split_minus(Real m) { return pressure_split(m, false); }
+inline Real get_lane(Real x, int) { return x; }
+inline void set_lane(Real& x, int, Real v) { x = v; }
 
-// --- ... and for two faces side by side (Real2) -------------------------------------------------
 #if defined(__GNUC__)  // GCC and Clang vector extensions: SSE2 on x86-64, NEON on AArch64
-#define HILDE_LDE_TWO_LANES 1
-/// Two Reals in one SIMD register, lane j for face j. The arithmetic operators work lane by lane
-/// with IEEE rounding, so a lane computes exactly what the Real version computes; comparisons
-/// give a Mask2 (all bits set where true). Branches become bit-mask selects, which also keeps
-/// both lanes free of control flow.
+#define HILDE_LDE_SIMD 1
+/// Two Reals in one SIMD register. The arithmetic operators work lane by lane with IEEE rounding;
+/// comparisons give a Mask2 (all bits set where true). Branches become bit-mask selects, so a
+/// lane has no control flow.
 using Real2 = Real __attribute__((vector_size(2 * sizeof(Real))));
 using Mask2 = std::int64_t __attribute__((vector_size(2 * sizeof(Real))));
 inline Real2 select(Mask2 c, Real2 a, Real2 b) { return (Real2)((c & (Mask2)a) | (~c & (Mask2)b)); }
+inline Real2 select(Mask2 c, Real a, Real2 b) { return select(c, Real2{a, a}, b); }
+inline Real2 select(Mask2 c, Real a, Real b) { return select(c, Real2{a, a}, Real2{b, b}); }
 inline Real2 abs_of(Real2 x) { return (Real2)((Mask2)x & std::numeric_limits<std::int64_t>::max()); }
 inline Real2 sqrt_of(Real2 x) {
 #if defined(__SSE2__)
@@ -80,14 +78,94 @@ inline Real2 sqrt_of(Real2 x) {
   return Real2{std::sqrt(x[0]), std::sqrt(x[1])};
 #endif
 }
-inline Real2 sign0(Real2 x) { return select(x > 0.0, splat<Real2>(1), select(x < 0.0, splat<Real2>(-1), splat<Real2>(0))); }
-inline Real2 split_plus(Real2 m) {  // pressure_split(m, true), lane by lane
-  return select(m >= 1.0, splat<Real2>(1), select(m <= -1.0, splat<Real2>(0), 0.25 * (m + 1) * (m + 1) * (2 - m)));
+inline Real2 sign0(Real2 x) { return select(x > 0.0, 1.0, select(x < 0.0, -1.0, 0.0)); }
+inline Real2 split_plus(Real2 m) {  // pressure_split(m, true) lane by lane
+  return select(m >= 1.0, 1.0, select(m <= -1.0, 0.0, 0.25 * (m + 1.0) * (m + 1.0) * (2.0 - m)));
 }
-inline Real2 split_minus(Real2 m) {  // pressure_split(m, false), lane by lane
-  return select(m <= -1.0, splat<Real2>(1), select(m >= 1.0, splat<Real2>(0), 0.25 * (m - 1) * (m - 1) * (2 + m)));
+inline Real2 split_minus(Real2 m) {  // pressure_split(m, false) lane by lane
+  return select(m <= -1.0, 1.0, select(m >= 1.0, 0.0, 0.25 * (m - 1.0) * (m - 1.0) * (2.0 + m)));
 }
+inline Real get_lane(Real2 x, int i) { return x[i]; }
+inline void set_lane(Real2& x, int i, Real v) { x[i] = v; }
 #endif
+
+/// Two independent values of T side by side. The compiler interleaves the instructions of the two
+/// halves, i.e. of two dependency chains, which hides the latency of the divisions and square roots
+/// that a single evaluation waits for.
+template <class T>
+struct Twice {
+  T lo, hi;
+};
+template <class T>
+Twice<T> operator+(const Twice<T>& a, const Twice<T>& b) { return {a.lo + b.lo, a.hi + b.hi}; }
+template <class T>
+Twice<T> operator-(const Twice<T>& a, const Twice<T>& b) { return {a.lo - b.lo, a.hi - b.hi}; }
+template <class T>
+Twice<T> operator*(const Twice<T>& a, const Twice<T>& b) { return {a.lo * b.lo, a.hi * b.hi}; }
+template <class T>
+Twice<T> operator/(const Twice<T>& a, const Twice<T>& b) { return {a.lo / b.lo, a.hi / b.hi}; }
+template <class T>
+Twice<T> operator+(Real a, const Twice<T>& b) { return {a + b.lo, a + b.hi}; }
+template <class T>
+Twice<T> operator-(Real a, const Twice<T>& b) { return {a - b.lo, a - b.hi}; }
+template <class T>
+Twice<T> operator*(Real a, const Twice<T>& b) { return {a * b.lo, a * b.hi}; }
+template <class T>
+Twice<T> operator/(Real a, const Twice<T>& b) { return {a / b.lo, a / b.hi}; }
+template <class T>
+Twice<T> operator+(const Twice<T>& a, Real b) { return {a.lo + b, a.hi + b}; }
+template <class T>
+Twice<T> operator-(const Twice<T>& a, Real b) { return {a.lo - b, a.hi - b}; }
+template <class T>
+Twice<T> operator*(const Twice<T>& a, Real b) { return {a.lo * b, a.hi * b}; }
+template <class T>
+Twice<T> operator/(const Twice<T>& a, Real b) { return {a.lo / b, a.hi / b}; }
+template <class T>
+auto operator<(const Twice<T>& a, Real b) { return Twice<decltype(a.lo < b)>{a.lo < b, a.hi < b}; }
+template <class T>
+auto operator<=(const Twice<T>& a, Real b) { return Twice<decltype(a.lo <= b)>{a.lo <= b, a.hi <= b}; }
+template <class T>
+auto operator>(const Twice<T>& a, Real b) { return Twice<decltype(a.lo > b)>{a.lo > b, a.hi > b}; }
+template <class T>
+auto operator>=(const Twice<T>& a, Real b) { return Twice<decltype(a.lo >= b)>{a.lo >= b, a.hi >= b}; }
+template <class M, class T>
+Twice<T> select(const Twice<M>& c, const Twice<T>& a, const Twice<T>& b) {
+  return {select(c.lo, a.lo, b.lo), select(c.hi, a.hi, b.hi)};
+}
+template <class M, class T>
+Twice<T> select(const Twice<M>& c, Real a, const Twice<T>& b) { return {select(c.lo, a, b.lo), select(c.hi, a, b.hi)}; }
+template <class M>
+auto select(const Twice<M>& c, Real a, Real b) {
+  using T = decltype(select(c.lo, a, b));
+  return Twice<T>{select(c.lo, a, b), select(c.hi, a, b)};
+}
+template <class T>
+Twice<T> abs_of(const Twice<T>& x) { return {abs_of(x.lo), abs_of(x.hi)}; }
+template <class T>
+Twice<T> sqrt_of(const Twice<T>& x) { return {sqrt_of(x.lo), sqrt_of(x.hi)}; }
+template <class T>
+Twice<T> sign0(const Twice<T>& x) { return {sign0(x.lo), sign0(x.hi)}; }
+template <class T>
+Twice<T> split_plus(const Twice<T>& x) { return {split_plus(x.lo), split_plus(x.hi)}; }
+template <class T>
+Twice<T> split_minus(const Twice<T>& x) { return {split_minus(x.lo), split_minus(x.hi)}; }
+
+/// Number of faces in a value of type T.
+template <class T>
+constexpr int lanes_of(const T*) { return static_cast<int>(sizeof(T) / sizeof(Real)); }
+template <class T>
+Real get_lane(const Twice<T>& x, int i) {
+  constexpr int h = lanes_of<T>(nullptr);
+  return i < h ? get_lane(x.lo, i) : get_lane(x.hi, i - h);
+}
+template <class T>
+void set_lane(Twice<T>& x, int i, Real v) {
+  constexpr int h = lanes_of<T>(nullptr);
+  if (i < h)
+    set_lane(x.lo, i, v);
+  else
+    set_lane(x.hi, i - h, v);
+}
 
 /// LDE flux (eq. 27-35) of the conserved states ql, qr (component v in ql[v]) through `face`;
 /// T = Real for one face, Real2 for two faces with the same geometry. The primitive variables
@@ -131,8 +209,8 @@ std::array<T, D + 2 + S> lde_kernel(bool upwind_supersonic_energy, const std::ar
 
   const T alpha_l = 0.5 * (1.0 + sign0(ml));
   const T alpha_r = 0.5 * (1.0 - sign0(mr));
-  const T beta_l = select(abs_of(ml) < 1.0, splat<T>(-1), splat<T>(0));  // -max(0, 1 - int|M|)
-  const T beta_r = select(abs_of(mr) < 1.0, splat<T>(-1), splat<T>(0));
+  const T beta_l = select(abs_of(ml) < 1.0, -1.0, 0.0);  // -max(0, 1 - int|M|)
+  const T beta_r = select(abs_of(mr) < 1.0, -1.0, 0.0);
   const T ml_p = 0.25 * (ml + 1.0) * (ml + 1.0), ml_m = -0.25 * (ml - 1.0) * (ml - 1.0);
   const T mr_p = 0.25 * (mr + 1.0) * (mr + 1.0), mr_m = -0.25 * (mr - 1.0) * (mr - 1.0);
   const T sgn_avg = sign0(0.5 * (ml + mr));
@@ -158,8 +236,8 @@ std::array<T, D + 2 + S> lde_kernel(bool upwind_supersonic_energy, const std::ar
   T e_l = 0.5 * wl.p * (ubar_l + cbar);
   T e_r = 0.5 * wr.p * (ubar_r - cbar);
   if (upwind_supersonic_energy) {
-    e_l = select(ml >= 1.0, wl.p * ubar_l, select(ml <= -1.0, splat<T>(0), e_l));
-    e_r = select(mr <= -1.0, wr.p * ubar_r, select(mr >= 1.0, splat<T>(0), e_r));
+    e_l = select(ml >= 1.0, wl.p * ubar_l, select(ml <= -1.0, 0.0, e_l));
+    e_r = select(mr <= -1.0, wr.p * ubar_r, select(mr >= 1.0, 0.0, e_r));
   }
   f[L::energy] = mass_l * wl.e + mass_r * wr.e + e_l + e_r;
   for (int k = 0; k < S; ++k) f[L::scalar(k)] = mass_l * wl.phi[k] + mass_r * wr.phi[k];
@@ -196,29 +274,38 @@ struct LowDiffusionECusp {
 };
 
 namespace detail {
+/// LDE fluxes of the faces j0 .. j0 + lanes(T) - 1 with one kernel call on T.
+template <class T, int D, int S>
+void lde_group(const LowDiffusionECusp& lde, const typename gas::IdealGas<D, S>::Conserved* ql,
+               const typename gas::IdealGas<D, S>::Conserved* qr, const FaceGeometry<D>& face,
+               const gas::IdealGas<D, S>& gas, typename gas::IdealGas<D, S>::Conserved* f) {
+  constexpr int nv = D + 2 + S, n = lanes_of<T>(nullptr);
+  std::array<T, nv> a, b;
+  for (int v = 0; v < nv; ++v)
+    for (int j = 0; j < n; ++j) {
+      set_lane(a[v], j, ql[j][v]);
+      set_lane(b[v], j, qr[j][v]);
+    }
+  const auto r = lde_kernel<T, D, S>(lde.upwind_supersonic_energy, a, b, face, gas.gamma());
+  for (int v = 0; v < nv; ++v)
+    for (int j = 0; j < n; ++j) f[j][v] = get_lane(r[v], j);
+}
+
 /// LDE fluxes of N faces that share one geometry (faces along a line of a uniform grid):
-/// f[j] = lde(ql[j], qr[j], face, gas) for j < N, bitwise; two faces per kernel call where the
-/// compiler has vector extensions.
+/// f[j] = lde(ql[j], qr[j], face, gas) for j < N, bitwise; four faces per kernel call (two
+/// SIMD registers of two) where the compiler has vector extensions, else two.
 template <int D, int S, int N>
 void lde_faces(const LowDiffusionECusp& lde, const typename gas::IdealGas<D, S>::Conserved* ql,
                const typename gas::IdealGas<D, S>::Conserved* qr, const FaceGeometry<D>& face,
                const gas::IdealGas<D, S>& gas, typename gas::IdealGas<D, S>::Conserved* f) {
-  int j = 0;
-#if defined(HILDE_LDE_TWO_LANES)
-  constexpr int nv = D + 2 + S;
-  for (; j + 2 <= N; j += 2) {
-    std::array<Real2, nv> a, b;
-    for (int v = 0; v < nv; ++v) {
-      a[v] = Real2{ql[j][v], ql[j + 1][v]};
-      b[v] = Real2{qr[j][v], qr[j + 1][v]};
-    }
-    const auto r = lde_kernel<Real2, D, S>(lde.upwind_supersonic_energy, a, b, face, gas.gamma());
-    for (int v = 0; v < nv; ++v) {
-      f[j][v] = r[v][0];
-      f[j + 1][v] = r[v][1];
-    }
-  }
+#if defined(HILDE_LDE_SIMD)
+  using Wide = Twice<Real2>;
+#else
+  using Wide = Twice<Real>;
 #endif
+  constexpr int w = lanes_of<Wide>(nullptr);
+  int j = 0;
+  for (; j + w <= N; j += w) lde_group<Wide, D, S>(lde, ql + j, qr + j, face, gas, f + j);
   for (; j < N; ++j) f[j] = lde(ql[j], qr[j], face, gas);
 }
 }  // namespace detail

@@ -5,10 +5,12 @@
 // solver and the curvilinear multi-block solver share it.
 //
 // Performance notes (docs/performance.md, bench/solver/bench_residual.cpp): each line streams
-// its faces, keeping only the flux of the previous face (no per-line buffer, no allocation);
-// a geometry that declares `uniform = true` has its face and volume read once per line; WENO5
-// reconstructs all variables and both sides of a stencil in one batched call. None of this
-// changes an operation: the results are bitwise those of the plain per-face, per-variable loop.
+// its faces, keeping only the flux of the previous face (no per-line buffer, no allocation). A
+// geometry that declares `uniform = true` has its face and volume read once per line, and its
+// faces go in blocks of face_block: WENO5 reconstructs every cell of the line once (both edges,
+// all variables, several cells per call) and the LDE flux evaluates a block in SIMD lanes. The
+// results are bitwise those of the plain loop over faces with reconstruct_states and the flux's
+// operator(), which the non-uniform path below still is.
 #pragma once
 
 #include <Eigen/Core>
@@ -40,29 +42,29 @@ constexpr int fixed_size() {
     return 0;
 }
 
-/// WENO5 of all N components of a 6-cell stencil, both sides, as 2N lanes of one call: lane v
-/// is the right edge of stencil cell 2 (left state), lane N + v the left edge of stencil cell 3
-/// (right state), i.e. exactly the two edge_value calls of Weno5::face_values per component.
-template <int N, class State>
-void weno5_states(const reconstruction::Weno5& r, const Real* first, Index stride, State& left, State& right) {
-  std::array<Real, 2 * N> a, b, c, d, e, out;
-  for (int v = 0; v < N; ++v) {
-    a[v] = first[v];
-    b[v] = first[stride + v];
-    c[v] = first[2 * stride + v];
-    d[v] = first[3 * stride + v];
-    e[v] = first[4 * stride + v];
-    a[N + v] = first[5 * stride + v];  // mirrored window Q_{i+3} .. Q_{i-1}
-    b[N + v] = first[4 * stride + v];
-    c[N + v] = first[3 * stride + v];
-    d[N + v] = first[2 * stride + v];
-    e[N + v] = first[stride + v];
-  }
-  reconstruction::detail::weno5_edge_values(r.epsilon(), r.exponent(), a, b, c, d, e, out);
-  for (int v = 0; v < N; ++v) {
-    left[v] = out[v];
-    right[v] = out[N + v];
-  }
+/// WENO5 edge values of K consecutive cells, all N components: cell j (j < K) starts at
+/// `first + j * stride`; lo[j] and hi[j] get its values at its low and high face (only those
+/// requested). One call reconstructs K * N lanes (see reconstruction::detail::weno5_cell_edges).
+template <int N, int K, bool Lo, bool Hi, class State>
+void weno5_cells(const reconstruction::Weno5& r, const Real* first, Index stride, State* lo, State* hi) {
+  std::array<Real, static_cast<std::size_t>(K * N)> a, b, c, d, e, left, right;
+  for (int j = 0; j < K; ++j)
+    for (int v = 0; v < N; ++v) {
+      const Real* q = first + j * stride + v;
+      const auto l = static_cast<std::size_t>(j * N + v);
+      a[l] = q[-2 * stride];
+      b[l] = q[-stride];
+      c[l] = q[0];
+      d[l] = q[stride];
+      e[l] = q[2 * stride];
+    }
+  reconstruction::detail::weno5_cell_edges<Lo, Hi>(r.epsilon(), r.exponent(), a, b, c, d, e, left, right);
+  for (int j = 0; j < K; ++j)
+    for (int v = 0; v < N; ++v) {
+      const auto l = static_cast<std::size_t>(j * N + v);
+      if constexpr (Lo) lo[j][v] = left[l];
+      if constexpr (Hi) hi[j][v] = right[l];
+    }
 }
 
 /// Faces per block in the streaming loop of a uniform geometry: the fluxes of a block are
@@ -88,7 +90,9 @@ void reconstruct_states(const R& r, const Real* first, Index stride, State& left
   constexpr int ns = R::stencil_size;
   constexpr int nv = detail::fixed_size<State>();
   if constexpr (std::is_same_v<R, reconstruction::Weno5> && nv > 0) {
-    detail::weno5_states<nv>(r, first, stride, left, right);
+    // high edge of stencil cell 2, low edge of stencil cell 3
+    detail::weno5_cells<nv, 1, false, true>(r, first + 2 * stride, stride, &left, &left);
+    detail::weno5_cells<nv, 1, true, false>(r, first + 3 * stride, stride, &right, &right);
   } else {
     std::array<Real, ns> s;
     for (int v = 0; v < static_cast<int>(left.size()); ++v) {
@@ -99,6 +103,49 @@ void reconstruct_states(const R& r, const Real* first, Index stride, State& left
     }
   }
 }
+
+namespace detail {
+/// Left and right states of the faces of one grid line, face f between cells f-1 and f of the
+/// line starting at `base`; next<B>(f0, ql, qr) fills faces f0 .. f0+B-1 and must be called for
+/// consecutive runs of faces. Generic reconstructions: reconstruct_states per face.
+template <class R, class State>
+struct LineStates {
+  const R& recon;
+  const Real* base;
+  Index stride;
+  template <int B>
+  void next(Index f0, State* ql, State* qr) {
+    constexpr int k = R::stencil_size / 2;
+    for (int j = 0; j < B; ++j) reconstruct_states(recon, base + (f0 + j - k) * stride, stride, ql[j], qr[j]);
+  }
+};
+
+/// WENO5 with fixed-size states: every cell is reconstructed once, both edges together; the high
+/// edge of the last cell of a run is kept as the left state of the next face. The same values
+/// as reconstruct_states.
+template <class State>
+  requires(fixed_size<State>() > 0)
+struct LineStates<reconstruction::Weno5, State> {
+  static constexpr int nv = fixed_size<State>();
+  const reconstruction::Weno5& recon;
+  const Real* base;
+  Index stride;
+  State carry{};  // value at the high face of cell f0 - 1
+  Index next_face = -1;
+  template <int B>
+  void next(Index f0, State* ql, State* qr) {
+    if (f0 != next_face) weno5_cells<nv, 1, false, true>(recon, base + (f0 - 1) * stride, stride, &carry, &carry);
+    std::array<State, B> lo, hi;  // edges of cells f0 .. f0+B-1
+    weno5_cells<nv, B, true, true>(recon, base + f0 * stride, stride, lo.data(), hi.data());
+    for (int j = 0; j < B; ++j) {
+      ql[j] = j == 0 ? carry : hi[j - 1];
+      qr[j] = lo[j];
+    }
+    carry = hi[B - 1];
+    next_face = f0 + B;
+  }
+};
+}  // namespace detail
 
 /// Adds the inviscid residual of `u` (ghosts filled) to `rhs`.
 /// \param geometry provides face(d, i) -> flux::FaceGeometry<D> (face at the low side of interior
@@ -128,7 +175,6 @@ void add_inviscid_residual(const BlockField<D>& u, BlockField<D>& rhs, const Geo
       i[d] = 0;
       const Real* base = u.cell(i);
       Real* out = rhs.cell(i);
-      Conserved ql, qr;
       // Face f lies between interior cells f-1 and f; its stencil starts k cells before f.
       // Cell c gets F_{c+1} - F_c as soon as F_{c+1} is known.
       if constexpr (detail::UniformGeometry<Geometry>) {
@@ -136,14 +182,14 @@ void add_inviscid_residual(const BlockField<D>& u, BlockField<D>& rhs, const Geo
         // flux derives from the face alone (its area) can be computed once per line.
         const flux::FaceGeometry<D> face = geometry.face(d, i);
         const Real inv_v = 1.0 / geometry.volume(i);
-        reconstruct_states(recon, base - k * sd, sd, ql, qr);
-        Conserved f_low = flux(ql, qr, face, gas);
-        Index c = 0;
-        // blocks of B faces c+1 .. c+B, closing cells c .. c+B-1
         constexpr int B = detail::face_block;
-        for (; c + B <= n; c += B) {
-          std::array<Conserved, B> qlb, qrb, fb;
-          for (int j = 0; j < B; ++j) reconstruct_states(recon, base + (c + 1 + j - k) * sd, sd, qlb[j], qrb[j]);
+        detail::LineStates<R, Conserved> states{recon, base, sd};
+        std::array<Conserved, B> qlb, qrb, fb;
+        states.template next<1>(0, qlb.data(), qrb.data());
+        Conserved f_low = flux(qlb[0], qrb[0], face, gas);
+        Index c = 0;
+        for (; c + B <= n; c += B) {  // faces c+1 .. c+B, closing cells c .. c+B-1
+          states.template next<B>(c + 1, qlb.data(), qrb.data());
           detail::face_fluxes<B>(flux, qlb.data(), qrb.data(), face, gas, fb.data());
           for (int j = 0; j < B; ++j) {
             Eigen::Map<Conserved> r(out + (c + j) * sd);
@@ -152,14 +198,15 @@ void add_inviscid_residual(const BlockField<D>& u, BlockField<D>& rhs, const Geo
           f_low = fb[B - 1];
         }
         for (; c < n; ++c) {
-          reconstruct_states(recon, base + (c + 1 - k) * sd, sd, ql, qr);
-          const Conserved f_high = flux(ql, qr, face, gas);
+          states.template next<1>(c + 1, qlb.data(), qrb.data());
+          const Conserved f_high = flux(qlb[0], qrb[0], face, gas);
           Eigen::Map<Conserved> r(out + c * sd);
           r -= inv_v * (f_high - f_low);
           f_low = f_high;
         }
       } else {
         std::array<Index, D> fi = i;
+        Conserved ql, qr;
         reconstruct_states(recon, base - k * sd, sd, ql, qr);
         Conserved f_low = flux(ql, qr, geometry.face(d, fi), gas);
         for (Index c = 0; c < n; ++c) {
