@@ -8,6 +8,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "hilde/io/case_error.hpp"
+#include "hilde/io/format_error.hpp"
+#include "hilde/mesh/airfoil.hpp"
+
 namespace hilde::examples {
 
 CommandLine::CommandLine(int argc, char** argv, std::set<std::string> valued, std::set<std::string> flags,
@@ -106,6 +110,15 @@ std::vector<long> CommandLine::integers_or(const std::string& name, std::vector<
 int guarded_main(const char* program, int (*body)(int, char**), int argc, char** argv) {
   try {
     return body(argc, argv);
+  } catch (const hilde::io::CaseError& e) {  // bad input: case file
+    std::fprintf(stderr, "%s: error: %s\n", program, e.what());
+    return 2;
+  } catch (const hilde::io::FormatError& e) {  // bad input: grid file
+    std::fprintf(stderr, "%s: error: %s\n", program, e.what());
+    return 2;
+  } catch (const hilde::mesh::InputError& e) {  // bad input: coordinates file
+    std::fprintf(stderr, "%s: error: %s\n", program, e.what());
+    return 2;
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "%s: error: %s\n", program, e.what());
     return 2;

@@ -234,6 +234,11 @@ inline AirfoilCoordinates read_airfoil(std::istream& in, const std::string& sour
                         rows[0][1] == std::floor(rows[0][1]);
   if (lednicer) {
     a.format = AirfoilCoordinates::Format::lednicer;
+    // compare as reals first: a huge count must not reach the integer conversion
+    if (rows[0][0] + rows[0][1] != static_cast<Real>(rows.size() - 1))
+      throw InputError(where(source, row_lines[0]) + "Lednicer header announces " + detail::fmt_real(rows[0][0]) +
+                       " upper + " + detail::fmt_real(rows[0][1]) + " lower points, found " + std::to_string(rows.size() - 1) +
+                       " coordinate rows");
     const auto nu = static_cast<std::size_t>(rows[0][0]), nl = static_cast<std::size_t>(rows[0][1]);
     if (rows.size() - 1 != nu + nl)
       throw InputError(where(source, row_lines[0]) + "Lednicer header announces " + std::to_string(nu) +

@@ -213,3 +213,11 @@ TEST_CASE("contour options are checked", "[mesh][airfoil][input]") {
   CHECK(c.spacing_relaxed);
   CHECK(c.nodes.size() == 40);
 }
+
+TEST_CASE("a Lednicer header with an absurd count is refused (found by the fuzzer)", "[mesh][airfoil][input]") {
+  // 1.1e66 as a point count once reached a double -> size_t conversion (undefined behaviour)
+  std::istringstream in("name\n1.1e66 2.0\n0.0 0.0\n1.0 0.0\n");
+  CHECK_THROWS_AS(hilde::mesh::read_airfoil(in, "huge.dat"), hilde::mesh::InputError);
+  std::istringstream in2("name\n1.1e66 2.0\n0.0 0.0\n1.0 0.0\n");
+  CHECK_THROWS_WITH(hilde::mesh::read_airfoil(in2, "huge.dat"), Catch::Contains("huge.dat:2") && Catch::Contains("Lednicer"));
+}
