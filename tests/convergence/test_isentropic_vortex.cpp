@@ -1,4 +1,4 @@
-// Reduced isentropic-vortex study (the full one is `isentropic_vortex`, docs/validation_vortex.md):
+// Reduced isentropic-vortex study (the full one is `isentropic_vortex`, docs/validation.md, section 3):
 // three coarse grids, all three schemes, one period on [-10, 10]^2, dt = min(CFL, C h^(5/3)).
 // Dimension-by-dimension WENO5 with one flux point per face is formally 2nd order in 2D for this
 // nonlinear problem (Zhang, Zhang & Shu 2011); what it buys is a much smaller error than MUSCL's.

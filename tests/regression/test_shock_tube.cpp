@@ -75,7 +75,7 @@ TEST_CASE("Sod: three schemes on 100 to 800 cells against the exact solution", "
       // WENO5 + Roe beats MUSCL + Roe everywhere (measured ratio 0.85, 0.79, 0.74, 0.67).
       CHECK(sod(S::weno5_roe, n).l1_rho < sod(S::muscl_roe, n).l1_rho);
       // (Not asserted: with WENO5, LDE's error is 1.36, 1.30, 1.28, 1.33 x Roe's, mostly in the
-      // rarefaction and at the contact; see docs/validation_shock_tube.md.)
+      // rarefaction and at the contact; see docs/validation.md, section 2.)
     }
     // WENO5 + LDE against MUSCL + Roe: the fifth-order reconstruction only pays once the grid resolves
     // the fan. Measured ratios 1.153 (N = 100), 1.025 (200), 0.946 (400), 0.895 (800). On 100 and 200
