@@ -4,6 +4,9 @@ file(GLOB HILDE_EXAMPLE_LIB_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*/lib/*.cpp)
 add_library(hilde_examples_lib STATIC ${HILDE_EXAMPLE_LIB_SOURCES} common/cli.cpp)
 target_link_libraries(hilde_examples_lib PUBLIC hilde::hilde)
+if(TARGET hilde::toml)  # steady_airfoil reads TOML case files (io/case_file.hpp)
+  target_link_libraries(hilde_examples_lib PUBLIC hilde::toml)
+endif()
 target_include_directories(hilde_examples_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 hilde_target_options(hilde_examples_lib)
 

@@ -1,0 +1,171 @@
+// Internal to the steady_airfoil example: the pseudo-time loop, generic over the reconstruction
+// and the flux. Only the per-configuration TUs in this folder include it, each for one solver
+// type (STYLE.md section 8); the facade (steady_airfoil.cpp) sees the plain structs below.
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "hilde/gas/ideal_gas.hpp"
+#include "hilde/io/vtk.hpp"
+#include "hilde/mesh/block_topology.hpp"
+#include "hilde/solver/errors.hpp"
+#include "hilde/solver/multiblock_solver.hpp"
+#include "steady_airfoil/steady_airfoil.hpp"
+
+namespace hilde::examples::detail {
+
+/// The discrete problem handed to a solver configuration.
+struct AirfoilProblem {
+  mesh::MultiBlockGrid<2> grid;
+  gas::IdealGas<2>::Primitive free_stream;
+  Real chord = 1, x_ref = 0.25, y_ref = 0;
+  Index ni = 0, nj = 0;  ///< nodes of the single O-grid block before the split
+};
+
+/// What a configuration returns: the result (without files) and the cell fields per block.
+struct AirfoilSolution {
+  SteadyAirfoilResult result;
+  std::vector<std::vector<io::VtkArray>> fields;
+};
+
+// One function per solver configuration, each defined in its own TU.
+AirfoilSolution solve_weno5_lde(const AirfoilProblem& pb, const SteadyAirfoilConfig& cfg, const AirfoilHooks& hooks);
+AirfoilSolution solve_weno5_roe(const AirfoilProblem& pb, const SteadyAirfoilConfig& cfg, const AirfoilHooks& hooks);
+AirfoilSolution solve_muscl_roe(const AirfoilProblem& pb, const SteadyAirfoilConfig& cfg, const AirfoilHooks& hooks);
+
+/// A stall is "no new minimum of the residual, lower than this factor times the best so far, for
+/// cfg.stall_iterations iterations" (docs/cases.md, solver.stall_iterations).
+inline constexpr Real stall_improvement = 0.99;
+
+template <class Solver>
+AirfoilSolution solve_with(const AirfoilProblem& pb, const SteadyAirfoilConfig& cfg, const AirfoilHooks& hooks,
+                           typename Solver::gas_type gas, auto recon, auto flux) {
+  using clock = std::chrono::steady_clock;
+  const auto t_setup = clock::now();
+  Solver s(pb.grid, pb.free_stream, gas, recon, flux, solver::MultiBlockOptions{cfg.cfl, true});
+  AirfoilSolution out;
+  SteadyAirfoilResult& r = out.result;
+  r.scheme = cfg.scheme;
+  r.cells = s.total_cells();
+  r.blocks = s.blocks();
+  r.ni = pb.ni;
+  r.nj = pb.nj;
+  r.chord = pb.chord;
+  r.x_ref = pb.x_ref;
+  r.y_ref = pb.y_ref;
+  r.setup_seconds = std::chrono::duration<double>(clock::now() - t_setup).count();
+
+  const auto t0 = clock::now();
+  auto last_report = t0;
+  Index last_report_it = 0;
+  Real best = std::numeric_limits<Real>::infinity();
+  Index since_best = 0;
+  Real target = 0;
+  r.stop = StopReason::max_iterations;
+  r.stop_detail = "reached solver.max_iterations = " + std::to_string(cfg.max_iterations);
+  solver::ForceCoefficients f = s.forces(pb.chord, pb.x_ref, pb.y_ref);
+
+  auto report = [&](Index it, Real res) {
+    if (!hooks.progress) return;
+    const auto now = clock::now();
+    AirfoilProgress p;
+    p.iteration = it;
+    p.residual = res;
+    p.drop_orders = std::log10(r.first_residual / res);
+    p.cl = f.cl;
+    p.cd = f.cd;
+    p.cm = f.cm;
+    const Index done = std::max<Index>(1, it - last_report_it);
+    p.seconds_per_iteration = std::chrono::duration<double>(now - last_report).count() / static_cast<double>(done);
+    // rate of convergence over the last (up to) 2000 iterations, from the history
+    Real left = static_cast<Real>(cfg.max_iterations - it);
+    const std::size_t back = std::min<std::size_t>(r.history.size() - 1, 2000);
+    if (back > 0) {
+      const Real r_old = r.history[r.history.size() - 1 - back].residual;
+      const Real rate = std::log10(r_old / res) / static_cast<Real>(back);  // orders per iteration
+      const Real orders_left = std::log10(res / target);
+      if (rate > 0 && orders_left > 0) left = std::min(left, orders_left / rate);
+    }
+    p.eta_seconds = std::max<Real>(0, left) * p.seconds_per_iteration;
+    last_report = now;
+    last_report_it = it;
+    hooks.progress(p);
+  };
+
+  for (Index it = 0; it < cfg.max_iterations; ++it) {
+    if (hooks.stop != nullptr && *hooks.stop != 0) {
+      r.stop = StopReason::interrupted;
+      r.stop_detail = "interrupted (SIGINT) after iteration " + std::to_string(it);
+      break;
+    }
+    Real res = 0;
+    try {
+      res = s.pseudo_step();
+    } catch (const solver::NonPhysicalState& e) {
+      r.stop = StopReason::non_physical;
+      r.stop_detail = std::string("non-physical state in iteration ") + std::to_string(it + 1) +
+                      " (the state of the iteration before is kept): " + e.what();
+      break;
+    }
+    if (it == 0) {
+      r.first_residual = res;
+      target = res * std::pow(10.0, -cfg.residual_drop_orders);
+    }
+    if (!std::isfinite(res)) {
+      r.stop = StopReason::non_physical;
+      r.stop_detail = "the residual is not finite in iteration " + std::to_string(it + 1);
+      break;
+    }
+    r.iterations = it + 1;
+    r.last_residual = res;
+    f = s.forces(pb.chord, pb.x_ref, pb.y_ref);
+    r.history.push_back({it + 1, res, f.cl, f.cd, f.cm});
+    if (res < stall_improvement * best) {
+      best = res;
+      since_best = 0;
+    } else {
+      ++since_best;
+    }
+    r.min_residual = std::min(best, res);
+    if (res <= target) {
+      r.stop = StopReason::converged;
+      r.stop_detail = "residual dropped " + std::to_string(cfg.residual_drop_orders) + " orders";
+      report(it + 1, res);
+      break;
+    }
+    if (cfg.stall_iterations > 0 && since_best >= cfg.stall_iterations) {
+      r.stop = StopReason::stalled;
+      r.stop_detail = "stalled: no new residual minimum (1 % below the best, " + std::to_string(best) + ") for " +
+                      std::to_string(cfg.stall_iterations) + " iterations";
+      report(it + 1, res);
+      break;
+    }
+    if (cfg.every > 0 && (it + 1) % cfg.every == 0) report(it + 1, res);
+  }
+  r.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();
+  r.drop_orders = r.iterations > 0 ? std::log10(r.first_residual / r.last_residual) : 0.0;
+  f = s.forces(pb.chord, pb.x_ref, pb.y_ref);  // of the final state
+  r.cl = f.cl;
+  r.cd = f.cd;
+  r.cm = f.cm;
+  for (const auto& p : s.surface()) r.surface.push_back({p.x, p.y, p.cp});
+
+  const Real q_inf = 0.5 * pb.free_stream.rho * pb.free_stream.u.squaredNorm();
+  for (int l = 0; l < s.local_blocks(); ++l) {
+    const auto& q = s.state()[std::size_t(l)];
+    auto arrays = io::flow_cell_arrays<2>(q, gas.gamma());
+    std::vector<Real> p_values = arrays[2].values;  // pressure
+    io::VtkArray cp{"cp", 1, std::move(p_values)};
+    for (Real& v : cp.values) v = (v - pb.free_stream.p) / q_inf;
+    arrays.push_back(std::move(cp));
+    out.fields.push_back(std::move(arrays));
+  }
+  return out;
+}
+
+}  // namespace hilde::examples::detail

@@ -1,0 +1,323 @@
+// The steady_airfoil facade: case reading, grid (generated or Plot3D), dispatch to the solver
+// configuration, output files and summary. Non-generic (STYLE.md section 8.8).
+//
+// g++ 12 -O2 reports a false -Wrestrict in std::string's operator+ (char_traits.h) inlined from
+// io::CaseFile::finish() (GCC bug 105329). The warning is located in the libstdc++ header, so it
+// can only be silenced before that header is first included: for this whole TU.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
+#include "steady_airfoil/steady_airfoil.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "hilde/io/case_file.hpp"
+#include "hilde/io/plot3d.hpp"
+#include "hilde/io/summary.hpp"
+#include "hilde/io/vtk.hpp"
+#include "hilde/mesh/airfoil.hpp"
+#include "hilde/mesh/ogrid.hpp"
+#include "steady_airfoil/lib/run_airfoil_impl.hpp"
+
+namespace hilde::examples {
+
+std::string airfoil_scheme_label(AirfoilScheme s) {
+  switch (s) {
+    case AirfoilScheme::weno5_lde: return "WENO5+LDE";
+    case AirfoilScheme::weno5_roe: return "WENO5+Roe";
+    case AirfoilScheme::muscl_roe: return "MUSCL(vanLeer)+Roe";
+  }
+  return "?";
+}
+
+std::string stop_reason_key(StopReason r) {
+  switch (r) {
+    case StopReason::converged: return "converged";
+    case StopReason::stalled: return "stalled";
+    case StopReason::max_iterations: return "max_iterations";
+    case StopReason::interrupted: return "interrupted";
+    case StopReason::non_physical: return "non_physical";
+  }
+  return "?";
+}
+
+SteadyAirfoilConfig read_steady_airfoil_case(io::CaseFile& cf) {
+  SteadyAirfoilConfig c;
+  c.source = cf.name();
+  // [geometry]
+  const bool has_coords = cf.present("geometry.coordinates"), has_grid = cf.present("geometry.grid_file");
+  const auto coords = cf.path("geometry.coordinates", "",
+                              "airfoil coordinates, Selig or Lednicer format; when neither this nor "
+                              "geometry.grid_file is given: the NLR 7301, ../shared/data/nlr7301.dat (or "
+                              "../../shared/data/nlr7301.dat) relative to the working directory [file]");
+  const auto grid_file = cf.path("geometry.grid_file", "",
+                                 "Plot3D O-grid instead of coordinates: one 2D block, wall at j = 0, far field at "
+                                 "j = nj-1, i clockwise with the O-cut i = 0 == i = ni-1 [file]");
+  if (has_coords) c.coordinates = coords.string();
+  if (has_grid) c.grid_file = grid_file.string();
+  if (has_coords && has_grid)
+    cf.fail("geometry.grid_file", "give either geometry.coordinates or geometry.grid_file, not both");
+  c.moment_x = cf.real("geometry.moment_x", io::Range::closed(-1, 2), 0.25,
+                       "pitching-moment reference point along the chord line, from the leading edge [x/c]");
+  // [grid]
+  const char* generated = " (generated grids only)";
+  c.ni = cf.integer("grid.ni", io::IntRange::closed(17, 20001), 193,
+                    std::string("nodes around the airfoil, the O-cut node counted twice") + generated + " [-]");
+  c.nj = cf.integer("grid.nj", io::IntRange::closed(9, 20001), 97,
+                    std::string("nodes from the wall to the far field") + generated + " [-]");
+  c.y_plus = cf.real("grid.y_plus", io::Range{.low = 1e-3, .high = 1e3}, 10.0,
+                     std::string("target y+ of the first node off the wall (sets the first spacing; 10, not the RANS grid's 1: see docs/validation_steady_euler.md)") + generated +
+                         " [-]");
+  c.reynolds = cf.real("grid.reynolds", io::Range{.low = 1e3, .high = 1e10, .open_low = true}, 1.727e6,
+                       std::string("chord Reynolds number of the y+ estimate") + generated + " [-]");
+  c.first_spacing = cf.real("grid.first_spacing", io::Range::closed(0, 0.1), 0.0,
+                            std::string("first layer height; > 0 overrides grid.y_plus") + generated + " [chord]");
+  c.farfield = cf.real("grid.farfield", io::Range::closed(1, 1e4), 20.0,
+                       std::string("smallest distance of the far-field boundary from the airfoil") + generated +
+                           " [chord]");
+  const auto blocks = cf.real_list("grid.blocks", io::Range::closed(1, 1000), io::ListLength::exactly(2), {8, 2},
+                                   "blocks around x blocks off the wall of the split grid [-]");
+  for (int a = 0; a < 2; ++a) {
+    const double b = blocks[std::size_t(a)];
+    if (b != std::floor(b)) cf.fail("grid.blocks", "entries must be whole numbers");
+    c.blocks[std::size_t(a)] = static_cast<int>(b);
+  }
+  if (has_grid)
+    for (const char* k : {"grid.ni", "grid.nj", "grid.y_plus", "grid.reynolds", "grid.first_spacing", "grid.farfield"})
+      if (cf.present(k)) cf.fail(k, "applies to generated grids only, not to geometry.grid_file");
+  // [flow]
+  c.mach = cf.real("flow.mach", io::Range{.low = 0, .high = 5, .open_low = true}, 0.768,
+                   "free-stream Mach number [-]");
+  c.alpha_deg = cf.real("flow.alpha_deg", io::Range::closed(-30, 30), -0.2, "angle of attack, nose-up [deg]");
+  c.gamma = cf.real("flow.gamma", io::Range{.low = 1, .high = 2, .open_low = true}, 1.4, "ratio of specific heats [-]");
+  // [scheme]
+  const std::string recon = cf.string_choice("scheme.reconstruction", {"weno5", "muscl"}, "weno5",
+                                             "reconstruction: WENO5 (Jiang-Shu weights) or MUSCL with the van Leer "
+                                             "limiter [-]");
+  const std::string flux =
+      cf.string_choice("scheme.flux", {"lde", "roe"}, "lde",
+                       "inviscid flux: low-diffusion E-CUSP or Roe with Harten's entropy fix; muscl needs roe [-]");
+  if (recon == "muscl" && flux != "roe")
+    cf.fail("scheme.flux", "MUSCL is built with the Roe flux only (scheme.flux = \"roe\")");
+  c.scheme = recon == "muscl" ? AirfoilScheme::muscl_roe : flux == "roe" ? AirfoilScheme::weno5_roe : AirfoilScheme::weno5_lde;
+  c.weno_epsilon = cf.real("scheme.weno_epsilon", io::Range{.low = 0, .high = 1, .open_low = true}, 1e-2,
+                           "WENO5 epsilon of the smoothness weights, absolute [-]");
+  // [solver]
+  c.cfl = cf.real("solver.cfl", io::Range{.low = 0, .high = 10, .open_low = true}, 1.0,
+                  "CFL number of the local pseudo-time steps (SSP-RK3) [-]");
+  c.max_iterations = cf.integer("solver.max_iterations", io::IntRange::closed(1, 100000000), 50000,
+                                "largest number of pseudo-time iterations [-]");
+  c.residual_drop_orders = cf.real("solver.residual_drop_orders", io::Range{.low = 0, .high = 16, .open_low = true}, 8.0,
+                                   "stop when the RMS density residual fell this many orders below the first one [-]");
+  c.stall_iterations = cf.integer("solver.stall_iterations", io::IntRange::closed(0, 100000000), 5000,
+                                  "stop as stalled when the residual has not reached a new minimum (1 % below the "
+                                  "best so far) for this many iterations; 0: never [-]");
+  // [output]
+  c.directory = cf.path("output.directory", "steady_airfoil_out",
+                        "folder of the output files (created); --out overrides it [folder]")
+                    .string();
+  c.every = cf.integer("output.every", io::IntRange::closed(0, 100000000), 100,
+                       "progress line every this many iterations; 0: none [-]");
+  c.write_fields = cf.boolean("output.fields", true, "write the cell fields as fields.vtm + fields_<block>.vts [-]");
+  c.write_surface = cf.boolean("output.surface", true, "write surface.csv: x, y, cp of every wall face [-]");
+  c.write_history = cf.boolean("output.history", true, "write history.csv: iteration, residual, cl, cd, cm [-]");
+  return c;
+}
+
+std::string steady_airfoil_key_table() {
+  io::CaseFile doc = io::CaseFile::documentation_only();
+  (void)read_steady_airfoil_case(doc);
+  return io::key_table_markdown(doc.documented_keys());
+}
+
+SteadyAirfoilConfig default_steady_airfoil_config() {
+  io::CaseFile cf = io::CaseFile::from_string("", "<built-in default case>");
+  SteadyAirfoilConfig c = read_steady_airfoil_case(cf);
+  cf.finish();
+  return c;
+}
+
+SteadyAirfoilConfig load_steady_airfoil_case(const std::string& path) {
+  io::CaseFile cf = io::CaseFile::open(path);
+  SteadyAirfoilConfig c = read_steady_airfoil_case(cf);
+  cf.finish();
+  return c;
+}
+
+namespace {
+
+std::string default_coordinates() {
+  const std::vector<std::string> tried{"../shared/data/nlr7301.dat", "../../shared/data/nlr7301.dat"};
+  for (const auto& p : tried)
+    if (std::filesystem::exists(p)) return p;
+  throw std::invalid_argument(fmt::format(
+      "no geometry given and the default NLR 7301 coordinates were not found (tried '{}' and '{}' relative to "
+      "{}); set geometry.coordinates in a case file",
+      tried[0], tried[1], std::filesystem::current_path().string()));
+}
+
+void say(const AirfoilHooks& hooks, const std::string& s) {
+  if (hooks.message) hooks.message(s);
+}
+
+mesh::BlockSides<2> ogrid_sides() {
+  mesh::BlockSides<2> s;
+  s(0, mesh::Side::low) = {mesh::SideKind::interface, 0};
+  s(0, mesh::Side::high) = {mesh::SideKind::interface, 0};
+  s(1, mesh::Side::low) = {mesh::SideKind::slip_wall, -1};
+  s(1, mesh::Side::high) = {mesh::SideKind::far_field, -1};
+  return s;
+}
+
+detail::AirfoilProblem make_problem(const SteadyAirfoilConfig& cfg, const AirfoilHooks& hooks) {
+  detail::AirfoilProblem pb;
+  mesh::StructuredGrid<2> grid({1, 1});
+  Eigen::Vector2d le, te;
+  if (!cfg.grid_file.empty()) {
+    std::vector<mesh::StructuredGrid<2>> blocks;
+    try {
+      blocks = io::read_plot3d_2d(cfg.grid_file);
+    } catch (const io::FormatError&) {
+      throw;
+    } catch (const std::runtime_error& e) {
+      throw std::invalid_argument(e.what());
+    }
+    if (blocks.size() != 1)
+      throw std::invalid_argument(fmt::format("{}: expected one O-grid block, the file has {}", cfg.grid_file,
+                                              blocks.size()));
+    grid = std::move(blocks.front());
+    const Index ni = grid.nodes(0), nj = grid.nodes(1);
+    Real gap = 0, size = 0;
+    for (Index j = 0; j < nj; ++j) gap = std::max(gap, (grid.node({0, j}) - grid.node({ni - 1, j})).norm());
+    for (Index i = 0; i + 1 < ni; ++i) size = std::max(size, (grid.node({i + 1, 0}) - grid.node({i, 0})).norm());
+    if (!(gap <= 1e-9 * std::max(size, Real(1e-300))))
+      throw std::invalid_argument(fmt::format("{}: not an O-grid: nodes i = 0 and i = ni-1 = {} differ by up to {:.3g}",
+                                              cfg.grid_file, ni - 1, gap));
+    // trailing edge: the seam node on the wall; leading edge: the wall node farthest from it
+    te = grid.node({0, 0});
+    le = te;
+    for (Index i = 0; i < ni; ++i)
+      if ((grid.node({i, 0}) - te).norm() > (le - te).norm()) le = grid.node({i, 0});
+    say(hooks, fmt::format("grid: {} ({} x {} nodes, Plot3D)", cfg.grid_file, ni, nj));
+  } else {
+    const std::string path = cfg.coordinates.empty() ? default_coordinates() : cfg.coordinates;
+    const auto coords = mesh::read_airfoil(path);
+    mesh::OGridOptions opt;
+    opt.ni = cfg.ni;
+    opt.nj = cfg.nj;
+    opt.y_plus = cfg.y_plus;
+    opt.reynolds = cfg.reynolds;
+    opt.first_spacing = cfg.first_spacing;
+    opt.farfield = cfg.farfield;
+    auto o = mesh::generate_ogrid(coords, opt);
+    le = o.contour.le_point;
+    te = o.contour.te_point;
+    const auto& q = o.quality;
+    say(hooks, fmt::format("grid: O-grid around '{}'{}: {} x {} nodes, first spacing {:.3e} c, far field {:.1f} c, "
+                           "max skewness {:.1f} deg, max growth {:.3f}",
+                           path, coords.name.empty() ? "" : " (" + coords.name + ")", q.ni, q.nj, o.first_spacing,
+                           q.farfield_min, q.max_skewness_deg, q.max_growth_j));
+    grid = std::move(o.grid);
+  }
+  pb.ni = grid.nodes(0);
+  pb.nj = grid.nodes(1);
+  for (int a = 0; a < 2; ++a)
+    if (cfg.blocks[std::size_t(a)] > grid.cells(a) / 3)
+      throw std::invalid_argument(fmt::format("grid.blocks = [{}, {}]: blocks along axis {} would be thinner than the "
+                                              "3 ghost layers of the {} x {} cell grid",
+                                              cfg.blocks[0], cfg.blocks[1], a, grid.cells(0), grid.cells(1)));
+  pb.chord = (te - le).norm();
+  const Eigen::Vector2d ref = le + cfg.moment_x * (te - le);
+  pb.x_ref = ref[0];
+  pb.y_ref = ref[1];
+  pb.grid = mesh::split_block<2>(grid, ogrid_sides(), cfg.blocks);
+  const Real alpha = cfg.alpha_deg * 3.14159265358979323846 / 180.0;
+  pb.free_stream.rho = 1;
+  pb.free_stream.u << std::cos(alpha), std::sin(alpha);
+  pb.free_stream.p = 1.0 / (cfg.gamma * cfg.mach * cfg.mach);
+  return pb;
+}
+
+void write_csv(const std::string& path, const std::string& text) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot open '" + path + "' for writing");
+  const bool ok = std::fputs(text.c_str(), f) >= 0;
+  if (std::fclose(f) != 0 || !ok) throw std::runtime_error("error while writing '" + path + "'");
+}
+
+}  // namespace
+
+SteadyAirfoilResult run_steady_airfoil(const SteadyAirfoilConfig& cfg, const AirfoilHooks& hooks) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const detail::AirfoilProblem pb = make_problem(cfg, hooks);
+  const double grid_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  say(hooks, fmt::format("{} blocks ({} x {}), {} cells; {}, CFL {}, M = {}, alpha = {} deg; chord {:.6g}, moment "
+                         "about ({:.4g}, {:.4g})",
+                         cfg.blocks[0] * cfg.blocks[1], cfg.blocks[0], cfg.blocks[1], (pb.ni - 1) * (pb.nj - 1),
+                         airfoil_scheme_label(cfg.scheme), cfg.cfl, cfg.mach, cfg.alpha_deg, pb.chord, pb.x_ref,
+                         pb.y_ref));
+  detail::AirfoilSolution sol;
+  switch (cfg.scheme) {
+    case AirfoilScheme::weno5_lde: sol = detail::solve_weno5_lde(pb, cfg, hooks); break;
+    case AirfoilScheme::weno5_roe: sol = detail::solve_weno5_roe(pb, cfg, hooks); break;
+    case AirfoilScheme::muscl_roe: sol = detail::solve_muscl_roe(pb, cfg, hooks); break;
+  }
+  SteadyAirfoilResult r = std::move(sol.result);
+  r.setup_seconds += grid_seconds;
+  if (cfg.directory.empty()) return r;
+  const std::filesystem::path dir(cfg.directory);
+  std::filesystem::create_directories(dir);
+  if (cfg.write_fields) {
+    const std::string vtm = (dir / "fields.vtm").string();
+    (void)io::write_multiblock<2>(vtm, pb.grid.blocks, sol.fields, io::VtkOptions{io::VtkEncoding::appended_raw, {}});
+    r.files.push_back(vtm);
+  }
+  if (cfg.write_surface) {
+    std::string t = "x,y,cp\n";
+    for (const auto& p : r.surface) t += fmt::format("{:.10g},{:.10g},{:.10g}\n", p[0], p[1], p[2]);
+    write_csv((dir / "surface.csv").string(), t);
+    r.files.push_back((dir / "surface.csv").string());
+  }
+  if (cfg.write_history) {
+    std::string t = "iteration,residual,cl,cd,cm\n";
+    for (const auto& h : r.history)
+      t += fmt::format("{},{:.8e},{:.10g},{:.10g},{:.10g}\n", h.iteration, h.residual, h.cl, h.cd, h.cm);
+    write_csv((dir / "history.csv").string(), t);
+    r.files.push_back((dir / "history.csv").string());
+  }
+  return r;
+}
+
+void add_steady_airfoil_summary(io::Summary& s, const SteadyAirfoilConfig& cfg, const SteadyAirfoilResult& r) {
+  s.set("case", cfg.source);
+  s.set("scheme", airfoil_scheme_label(r.scheme));
+  s.set("mach", cfg.mach);
+  s.set("alpha_deg", cfg.alpha_deg);
+  s.set("cfl", cfg.cfl);
+  s.set("ni", static_cast<long long>(r.ni));
+  s.set("nj", static_cast<long long>(r.nj));
+  s.set("cells", static_cast<long long>(r.cells));
+  s.set("blocks", r.blocks);
+  s.set("cl", r.cl);
+  s.set("cd", r.cd);
+  s.set("cm", r.cm);
+  s.set("chord", r.chord);
+  s.set("x_ref", r.x_ref);
+  s.set("iterations", static_cast<long long>(r.iterations));
+  s.set("first_residual", r.first_residual);
+  s.set("last_residual", r.last_residual);
+  s.set("min_residual", r.min_residual);
+  s.set("residual_drop_orders", r.drop_orders);
+  s.set("stop_reason", stop_reason_key(r.stop));
+  s.set("stop_detail", r.stop_detail);
+  s.set("wall_seconds", r.wall_seconds);
+  s.set("setup_seconds", r.setup_seconds);
+  s.set("seconds_per_iteration", r.iterations > 0 ? r.wall_seconds / static_cast<double>(r.iterations) : 0.0);
+}
+
+}  // namespace hilde::examples

@@ -1,0 +1,66 @@
+// steady_airfoil: TOML case file -> steady inviscid solution past an airfoil (explicit multi-block
+// Euler solver, local time stepping): forces, surface Cp, fields, history, --summary JSON.
+// Without --case: the built-in NLR 7301 case (M = 0.768, alpha = -0.2 deg, 193 x 97 nodes).
+// Keys: docs/cases.md or --list-keys. Ctrl-C stops after the current iteration and still writes.
+#include <fmt/format.h>
+
+#include <csignal>
+#include <cstdio>
+
+#include "common/cli.hpp"
+#include "hilde/io/summary.hpp"
+#include "steady_airfoil/steady_airfoil.hpp"
+
+namespace ex = hilde::examples;
+
+namespace {
+constexpr const char* usage =
+    "usage: steady_airfoil [--case FILE.toml] [--out DIR] [--summary FILE.json] [--list-keys]\n"
+    "  without --case: the NLR 7301 at M = 0.768, alpha = -0.2 deg on the 193 x 97 O-grid (slip wall);\n"
+    "  --out overrides output.directory; --list-keys prints the case-file keys (docs/cases.md).";
+
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void on_sigint(int) {
+  g_stop = 1;
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the program at once
+}
+
+int run(int argc, char** argv) {
+  const ex::CommandLine cl(argc, argv, {"case", "out"}, {"list-keys"}, usage);
+  if (cl.has("help")) return fmt::print("{}\n", usage), 0;
+  if (cl.has("list-keys")) return fmt::print("{}", ex::steady_airfoil_key_table()), 0;
+  ex::SteadyAirfoilConfig cfg =
+      cl.has("case") ? ex::load_steady_airfoil_case(*cl.value("case")) : ex::default_steady_airfoil_config();
+  if (cl.has("out")) cfg.directory = *cl.value("out");
+
+  ex::AirfoilHooks hooks;
+  hooks.stop = &g_stop;
+  hooks.message = [](const std::string& s) { fmt::print("{}\n", s); };
+  hooks.progress = [](const ex::AirfoilProgress& p) {
+    fmt::print("it {:7d}  res {:.3e} ({:5.2f} orders)  cl {:+.5f}  cd {:+.5f}  cm {:+.5f}  {:.2f} ms/it  eta {:.0f} s\n",
+               p.iteration, p.residual, p.drop_orders, p.cl, p.cd, p.cm, 1e3 * p.seconds_per_iteration, p.eta_seconds);
+    std::fflush(stdout);
+  };
+  std::signal(SIGINT, on_sigint);
+  fmt::print("case: {}\n", cfg.source);
+  const ex::SteadyAirfoilResult r = ex::run_steady_airfoil(cfg, hooks);
+
+  if (r.stop == ex::StopReason::interrupted) fmt::print("Ctrl-C: stopped cleanly, writing the outputs of iteration {}\n", r.iterations);
+  fmt::print("stop: {} ({})\n", ex::stop_reason_key(r.stop), r.stop_detail);
+  fmt::print("{} iterations in {:.1f} s ({:.2f} ms/it), residual {:.3e} -> {:.3e} ({:.2f} orders)\n", r.iterations,
+             r.wall_seconds, r.iterations ? 1e3 * r.wall_seconds / double(r.iterations) : 0.0, r.first_residual,
+             r.last_residual, r.drop_orders);
+  fmt::print("cl = {:.5f}  cd = {:.5f}  cm = {:.5f} (about x/c = {}, nose-up positive)\n", r.cl, r.cd, r.cm,
+             cfg.moment_x);
+  for (const auto& f : r.files) fmt::print("wrote {}\n", f);
+  if (const auto s = cl.value("summary")) {
+    hilde::io::Summary sum;
+    ex::add_steady_airfoil_summary(sum, cfg, r);
+    sum.write(*s);
+    fmt::print("wrote {}\n", *s);
+  }
+  return r.stop == ex::StopReason::non_physical ? 1 : 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) { return ex::guarded_main("steady_airfoil", run, argc, argv); }

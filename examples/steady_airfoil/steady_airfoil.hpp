@@ -1,0 +1,120 @@
+// Steady inviscid flow past an airfoil: an O-grid (generated from Selig/Lednicer coordinates or
+// read from a Plot3D file) split into blocks, the explicit multi-block Euler solver with local
+// time stepping to a steady state, forces, surface Cp, fields. Non-template facade (STYLE.md
+// section 8): each solver configuration is instantiated once, in its own TU under lib/; the case
+// file is read here into a plain struct. Keys and defaults: docs/cases.md (`steady_airfoil`).
+#pragma once
+
+#include <array>
+#include <csignal>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "hilde/core/types.hpp"
+
+namespace hilde::io {
+class CaseFile;
+class Summary;
+}  // namespace hilde::io
+
+namespace hilde::examples {
+
+/// Solver configurations of the steady airfoil driver (one TU each under lib/).
+enum class AirfoilScheme { weno5_lde, weno5_roe, muscl_roe };
+/// "WENO5+LDE", "WENO5+Roe", "MUSCL(vanLeer)+Roe".
+[[nodiscard]] std::string airfoil_scheme_label(AirfoilScheme s);
+
+/// Everything a run needs; read_steady_airfoil_case() fills it from a case file (the defaults of
+/// the members below are those of the built-in case: NLR 7301, M = 0.768, alpha = -0.2 deg).
+struct SteadyAirfoilConfig {
+  // geometry: exactly one of coordinates / grid_file (both empty: the default NLR 7301 file)
+  std::string coordinates;  ///< airfoil coordinates (Selig or Lednicer)
+  std::string grid_file;    ///< Plot3D O-grid (one block, wall at j = 0, seam i = 0 == i = ni-1)
+  Real chord = 1;           ///< reference chord of a Plot3D grid (coordinates: measured)
+  Real moment_x = 0.25;     ///< moment reference along the chord [x/c from the leading edge]
+  // grid (coordinates only)
+  Index ni = 193, nj = 97;  ///< nodes; the O-cut node is counted twice
+  Real y_plus = 10, reynolds = 1.727e6, first_spacing = 0, farfield = 20;
+  std::array<int, 2> blocks{8, 2};  ///< blocks around x off the wall
+  // flow (non-dimensional: rho = 1, |u| = 1, p = 1 / (gamma M^2))
+  Real mach = 0.768, alpha_deg = -0.2, gamma = 1.4;
+  // scheme
+  AirfoilScheme scheme = AirfoilScheme::weno5_lde;
+  Real weno_epsilon = 1e-2;
+  // solver
+  Real cfl = 1.0;
+  Index max_iterations = 50000;
+  Real residual_drop_orders = 8;
+  Index stall_iterations = 5000;  ///< stop when the residual has no new minimum for this many iterations (0: never)
+  // output
+  std::string directory = "steady_airfoil_out";  ///< empty: write nothing
+  Index every = 100;                             ///< progress line interval (0: none)
+  bool write_fields = true, write_surface = true, write_history = true;
+  std::string source = "<built-in default case>";  ///< where the configuration came from
+};
+
+/// Reads every key of the driver (docs/cases.md) from `cf`; does not call cf.finish().
+[[nodiscard]] SteadyAirfoilConfig read_steady_airfoil_case(io::CaseFile& cf);
+/// Markdown table of the keys (what `steady_airfoil --list-keys` prints and docs/cases.md holds).
+[[nodiscard]] std::string steady_airfoil_key_table();
+/// The built-in default case (NLR 7301, M = 0.768, alpha = -0.2 deg, 193 x 97, slip wall).
+[[nodiscard]] SteadyAirfoilConfig default_steady_airfoil_config();
+/// Opens, reads and finishes a case file (throws io::CaseError for any problem of it).
+[[nodiscard]] SteadyAirfoilConfig load_steady_airfoil_case(const std::string& path);
+
+/// Why the iteration stopped.
+enum class StopReason { converged, stalled, max_iterations, interrupted, non_physical };
+[[nodiscard]] std::string stop_reason_key(StopReason r);  ///< "converged", "stalled", ...
+
+/// One progress report (every `every` iterations and at the end).
+struct AirfoilProgress {
+  Index iteration = 0;
+  Real residual = 0;       ///< RMS density residual of this iteration
+  Real drop_orders = 0;    ///< log10(first residual / residual)
+  Real cl = 0, cd = 0, cm = 0;
+  double seconds_per_iteration = 0;  ///< mean over the last interval
+  double eta_seconds = 0;            ///< estimated time to go (convergence rate or max_iterations, the nearer)
+};
+
+/// Hooks of a run: a progress callback and a stop flag (set by a SIGINT handler).
+struct AirfoilHooks {
+  std::function<void(const AirfoilProgress&)> progress;
+  std::function<void(const std::string&)> message;  ///< grid report and other lines
+  const volatile std::sig_atomic_t* stop = nullptr;
+};
+
+/// One sample of the iteration history.
+struct AirfoilHistoryRow {
+  Index iteration = 0;
+  Real residual = 0, cl = 0, cd = 0, cm = 0;
+};
+
+/// Outcome of a run.
+struct SteadyAirfoilResult {
+  AirfoilScheme scheme{};
+  Real cl = 0, cd = 0, cm = 0;
+  Index iterations = 0;
+  Real first_residual = 0, last_residual = 0, min_residual = 0;
+  Real drop_orders = 0;  ///< log10(first / last)
+  StopReason stop = StopReason::max_iterations;
+  std::string stop_detail;  ///< the stated reason in words
+  double wall_seconds = 0;  ///< iterations only
+  double setup_seconds = 0;
+  Index cells = 0, ni = 0, nj = 0;
+  int blocks = 0;
+  Real chord = 1, x_ref = 0.25, y_ref = 0;
+  std::vector<AirfoilHistoryRow> history;
+  std::vector<std::array<Real, 3>> surface;  ///< x, y, cp of every wall face, clockwise from the seam
+  std::vector<std::string> files;            ///< files written
+};
+
+/// Builds the grid, runs to a steady state and writes the outputs of cfg (fields .vtm,
+/// surface.csv, history.csv) to cfg.directory. Throws std::invalid_argument for a bad input
+/// (grid file, coordinates), mesh::FoldedGrid for a grid that folds.
+[[nodiscard]] SteadyAirfoilResult run_steady_airfoil(const SteadyAirfoilConfig& cfg, const AirfoilHooks& hooks = {});
+
+/// Flat summary keys: cl, cd, cm, iterations, residual drop, stop reason, wall time, cells, ...
+void add_steady_airfoil_summary(io::Summary& summary, const SteadyAirfoilConfig& cfg, const SteadyAirfoilResult& r);
+
+}  // namespace hilde::examples
