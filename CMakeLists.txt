@@ -37,10 +37,25 @@ if(OpenMP_CXX_FOUND)
   target_compile_definitions(hilde_openmp INTERFACE HILDE_USE_OPENMP)
 endif()
 
+# Blocks over MPI ranks: opt in with hilde::mpi (parallel/mpi_communicator.hpp, the only header
+# that includes <mpi.h>). Defined only where MPI was found; hilde::hilde itself never needs MPI.
+set(HILDE_EXPORT_TARGETS hilde hilde_openmp)
+set(HILDE_WITH_MPI OFF)
+if(MPI_CXX_FOUND)
+  add_library(hilde_mpi INTERFACE)
+  add_library(hilde::mpi ALIAS hilde_mpi)
+  set_target_properties(hilde_mpi PROPERTIES EXPORT_NAME mpi)
+  target_link_libraries(hilde_mpi INTERFACE hilde MPI::MPI_CXX)
+  # OMPI_SKIP_MPICXX: leave out Open MPI's deprecated C++ bindings (hilde uses the C API)
+  target_compile_definitions(hilde_mpi INTERFACE HILDE_USE_MPI OMPI_SKIP_MPICXX)
+  list(APPEND HILDE_EXPORT_TARGETS hilde_mpi)
+  set(HILDE_WITH_MPI ON)
+endif()
+
 # --- install / export ----------------------------------------------------------------------------
 if(HILDE_INSTALL)
   install(DIRECTORY include/hilde DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(TARGETS hilde hilde_openmp EXPORT hildeTargets)
+  install(TARGETS ${HILDE_EXPORT_TARGETS} EXPORT hildeTargets)
   install(EXPORT hildeTargets NAMESPACE hilde:: DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/hilde)
   configure_package_config_file(cmake/hildeConfig.cmake.in ${PROJECT_BINARY_DIR}/hildeConfig.cmake
                                 INSTALL_DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/hilde)

@@ -12,3 +12,19 @@ if(OpenMP_CXX_FOUND)
   hilde_add_benchmark(bench_residual_omp solver/bench_residual.cpp)
   target_link_libraries(bench_residual_omp PRIVATE hilde::openmp)
 endif()
+
+# The whole multi-block residual on the 193 x 97 ellipse O-grid (tests/support/ellipse_ogrid.hpp):
+# serial, on OpenMP threads (1 and 2), and distributed over MPI ranks by a plain driver
+# (mpirun -n 2 bench_multiblock_mpi). See docs/performance.md, "Multi-block residual (issue 3)".
+hilde_add_benchmark(bench_multiblock solver/bench_multiblock.cpp)
+target_include_directories(bench_multiblock PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+if(OpenMP_CXX_FOUND)
+  hilde_add_benchmark(bench_multiblock_omp solver/bench_multiblock.cpp)
+  target_include_directories(bench_multiblock_omp PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(bench_multiblock_omp PRIVATE hilde::openmp)
+endif()
+if(TARGET hilde::mpi)
+  hilde_add_benchmark(bench_multiblock_mpi solver/mpi_multiblock_residual.cpp)
+  target_include_directories(bench_multiblock_mpi PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(bench_multiblock_mpi PRIVATE hilde::mpi hilde::openmp)
+endif()

@@ -56,3 +56,33 @@ if(HILDE_INSTALL)
              -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_consumer.cmake)
   set_tests_properties(packaging:find_package_consumer PROPERTIES LABELS packaging)
 endif()
+
+# MPI: the distributed multi-block solver on 1, 2 and 4 ranks (oversubscribed where the machine
+# has fewer cores) and with 2 OpenMP threads per rank; each run compares itself with serial runs
+# inside the program (tests/mpi/test_mpi_multiblock.cpp has its own main, which starts MPI).
+# mpi_communicator.hpp is the only header needing MPI's include path in the header check.
+if(MPI_CXX_FOUND)
+  target_link_libraries(hilde_header_check PRIVATE MPI::MPI_CXX)
+  add_executable(hilde_mpi_multiblock mpi/test_mpi_multiblock.cpp)
+  target_link_libraries(hilde_mpi_multiblock PRIVATE hilde::mpi hilde::openmp Catch2::Catch2)
+  target_include_directories(hilde_mpi_multiblock PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  hilde_target_options(hilde_mpi_multiblock)
+  foreach(n 1 2 4)
+    add_test(NAME mpi:multiblock_np${n}
+             COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${n}
+                     $<TARGET_FILE:hilde_mpi_multiblock>)
+    set_tests_properties(mpi:multiblock_np${n} PROPERTIES LABELS mpi PROCESSORS ${n} TIMEOUT 600
+                         ENVIRONMENT OMP_NUM_THREADS=1)
+  endforeach()
+  foreach(n 1 2)
+    add_test(NAME mpi:multiblock_np${n}_omp2
+             COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe --bind-to none ${MPIEXEC_NUMPROC_FLAG}
+                     ${n} $<TARGET_FILE:hilde_mpi_multiblock>)
+    set_tests_properties(mpi:multiblock_np${n}_omp2 PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 600
+                         ENVIRONMENT OMP_NUM_THREADS=2)
+  endforeach()
+else()
+  # without MPI the one MPI header cannot compile: leave its generated TU out of the check
+  set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/surrogates/hilde_parallel_mpi_communicator.cpp
+                              PROPERTIES HEADER_FILE_ONLY ON)
+endif()

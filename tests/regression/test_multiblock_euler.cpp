@@ -7,43 +7,14 @@
 #include "hilde/flux/low_diffusion_ecusp.hpp"
 #include "hilde/reconstruction/weno5.hpp"
 #include "hilde/solver/multiblock_solver.hpp"
+#include "support/ellipse_ogrid.hpp"
 
 using namespace hilde;
 
 namespace {
-constexpr Real pi = 3.14159265358979323846;
 using Solver = solver::MultiBlockSolver<2, reconstruction::Weno5, flux::LowDiffusionECusp>;
-
-/// O-grid between the ellipse (semi-axes 0.5, 0.06) and a circle of radius 20, geometric growth.
-mesh::StructuredGrid<2> ellipse_ogrid(Index ni, Index nj) {
-  mesh::StructuredGrid<2> g({ni, nj});
-  const Real q = 1.15;
-  for (Index i = 0; i <= ni; ++i)
-    for (Index j = 0; j <= nj; ++j) {
-      const Real th = -2 * pi * Real(i % ni) / Real(ni);  // i = ni is node 0 again: the seam
-      const Real s = (std::pow(q, Real(j)) - 1) / (std::pow(q, Real(nj)) - 1);
-      const Eigen::Vector2d a(0.5 * std::cos(th), 0.06 * std::sin(th)), b(20 * std::cos(th), 20 * std::sin(th));
-      g.set_node({i, j}, a + s * (b - a));
-    }
-  return g;
-}
-
-mesh::MultiBlockGrid<2> ellipse_blocks(Index ni, Index nj, std::array<int, 2> parts) {
-  mesh::BlockSides<2> s;
-  s(0, mesh::Side::low) = {mesh::SideKind::interface, 0};
-  s(0, mesh::Side::high) = {mesh::SideKind::interface, 0};
-  s(1, mesh::Side::low) = {mesh::SideKind::slip_wall, -1};
-  s(1, mesh::Side::high) = {mesh::SideKind::far_field, -1};
-  return mesh::split_block<2>(ellipse_ogrid(ni, nj), s, parts);
-}
-
-gas::IdealGas<2>::Primitive free_stream(Real alpha) {
-  gas::IdealGas<2>::Primitive w;
-  w.rho = 1;
-  w.u << std::cos(alpha), std::sin(alpha);
-  w.p = 1 / (1.4 * 0.5 * 0.5);
-  return w;
-}
+using testing::ellipse_blocks;
+gas::IdealGas<2>::Primitive free_stream(Real alpha) { return testing::ellipse_free_stream(alpha); }
 }  // namespace
 
 TEST_CASE("multi-block split reproduces the single-block history bitwise", "[regression][multiblock]") {

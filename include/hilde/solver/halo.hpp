@@ -1,6 +1,6 @@
 // Ghost layers of block interfaces: copies of the neighbour's interior cells (aligned interfaces,
-// mesh/block_topology.hpp). Serial exchange within one process; the MPI exchange packs the same
-// layers (parallel/ module) so both fill identical values.
+// mesh/block_topology.hpp). Serial exchange within one process; the distributed exchange
+// (solver/halo_exchange.hpp) packs the same layers in the same order, so both fill identical values.
 #pragma once
 
 #include <array>

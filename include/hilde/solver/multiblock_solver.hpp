@@ -1,17 +1,24 @@
 // Explicit finite-volume Euler solver on curvilinear multi-block grids: interface halos, physical
 // boundary kernels, the generic residual loop on each block's metrics, and (for steady flow)
 // local time stepping with an explicit scheme. Integrated wall forces and surface data.
+// Distributed: every rank holds the blocks a greedy partition gives it (parallel/), exchanges
+// interface halos with non-blocking messages and reduces norms and surface data over the ranks;
+// the blocks of a rank run on OpenMP threads. docs/parallel.md states what is bitwise.
 // The implicit dual-time machinery of the RANS milestone plugs in at `pseudo_step`.
 #pragma once
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <span>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hilde/core/assert.hpp"
@@ -20,12 +27,15 @@
 #include "hilde/gas/ideal_gas.hpp"
 #include "hilde/mesh/block_topology.hpp"
 #include "hilde/mesh/metrics.hpp"
+#include "hilde/parallel/block_partition.hpp"
+#include "hilde/parallel/communicator.hpp"
 #include "hilde/parallel/for_each.hpp"
 #include "hilde/reconstruction/concepts.hpp"
 #include "hilde/solver/block_field.hpp"
 #include "hilde/solver/curvilinear_boundary.hpp"
 #include "hilde/solver/errors.hpp"
 #include "hilde/solver/halo.hpp"
+#include "hilde/solver/halo_exchange.hpp"
 #include "hilde/solver/residual.hpp"
 #include "hilde/time/concepts.hpp"
 #include "hilde/time/ssp_rk3.hpp"
@@ -58,12 +68,29 @@ struct SurfacePoint {
   Index index = 0;  ///< cell index along the wall
 };
 
-/// Explicit multi-block Euler solver (2D or 3D).
-template <int D, reconstruction::Reconstruction R, class F, class T = time::SspRk3, int S = 0>
+/// Wall-clock time spent in residual() since the last reset (this rank): all of it, and the part
+/// spent in the interface halo exchange (packing, messages, waiting for the neighbours).
+struct ResidualTimings {
+  double total_seconds = 0;
+  double halo_seconds = 0;
+  Index calls = 0;
+};
+
+/// Explicit multi-block Euler solver (2D or 3D), distributed over the ranks of a communicator.
+/// Block ids are those of the global grid: `blocks()` counts all of them, the rank holds the
+/// fields and metrics of `local_blocks()` of them, and `state()[l]` is local block
+/// `partition().global_id(l)`. Members that take a block id need a block of this rank. The nodes
+/// of the global grid (`grid()`) stay on every rank for the topology. Everything that reduces over
+/// ranks (pseudo_step, update_time_steps, surface, forces) is collective.
+/// \tparam C communicator policy (parallel::Communicator): parallel::SerialCommunicator, the
+///         default, for one process; parallel::MpiCommunicator (parallel/mpi_communicator.hpp).
+template <int D, reconstruction::Reconstruction R, class F, class T = time::SspRk3, int S = 0,
+          parallel::Communicator C = parallel::SerialCommunicator>
   requires flux::InviscidFlux<F, gas::IdealGas<D, S>> && time::TimeScheme<T>
 class MultiBlockSolver {
  public:
   using gas_type = gas::IdealGas<D, S>;
+  using communicator_type = C;
   using Conserved = typename gas_type::Conserved;
   using Primitive = typename gas_type::Primitive;
   using Field = BlockField<D>;
@@ -73,93 +100,134 @@ class MultiBlockSolver {
   static constexpr int ghosts = reconstruction::ghost_layers<R>;
   static constexpr int n_vars = gas_type::n_vars;
 
+  /// \param grid the global multi-block grid, the same on every rank; the blocks are distributed
+  ///        by parallel::partition_blocks over `comm.size()` ranks.
   MultiBlockSolver(mesh::MultiBlockGrid<D> grid, const Primitive& free_stream, gas_type gas = gas_type{}, R recon = R{},
-                   F flux = F{}, MultiBlockOptions options = {}, T scheme = T{})
+                   F flux = F{}, MultiBlockOptions options = {}, T scheme = T{}, C comm = C{})
       : m_grid(std::move(grid)), m_gas(gas), m_recon(recon), m_flux(flux), m_scheme(scheme), m_options(options),
-        m_free_stream(free_stream) {
+        m_free_stream(free_stream), m_comm(std::move(comm)) {
+    // every check below sees the same global data on every rank, so all ranks throw together
     m_options.validate();
     m_grid.validate();
     require(m_gas.is_physical(free_stream), "MultiBlockSolver: the free stream must have positive density and pressure");
     m_kernels.far_field.free_stream = free_stream;
+    std::vector<Index> cells;
     for (int b = 0; b < m_grid.size(); ++b) {
-      m_geometry.emplace_back(m_grid.blocks[static_cast<std::size_t>(b)]);
+      const auto& g = m_grid.blocks[std::size_t(b)];
       for (int a = 0; a < D; ++a)
-        require(m_geometry.back().cells()[a] >= ghosts,
-                "MultiBlockSolver: block " + std::to_string(b) + " is thinner than the ghost layers along axis " +
-                    std::to_string(a));
-      m_u.emplace_back(m_geometry.back().cells(), ghosts, n_vars);
-      m_dt.emplace_back(m_geometry.back().cells(), 0, 1);
+        require(g.cells(a) >= ghosts, "MultiBlockSolver: block " + std::to_string(b) +
+                                          " is thinner than the ghost layers along axis " + std::to_string(a));
+      cells.push_back(g.total_cells());
     }
+    m_part = parallel::BlockPartition(parallel::partition_blocks(cells, m_comm.size()), m_comm.rank(), m_comm.size());
+    build_geometry();
+    for (const auto& geo : m_geometry) {
+      m_u.emplace_back(geo.cells(), ghosts, n_vars);
+      m_dt.emplace_back(geo.cells(), 0, 1);
+    }
+    m_halo = HaloExchange<D, C>(m_grid, m_part);
     set_uniform(free_stream);
   }
 
   // --- state ---------------------------------------------------------------------------------
   void set_uniform(const Primitive& w) {
     const Conserved q = m_gas.to_conserved(w);
-    for (int b = 0; b < blocks(); ++b)
-      for_each_cell<D>(m_geometry[std::size_t(b)].cells(),
-                       [&](const CellIndex& i) { Eigen::Map<Conserved>(m_u[std::size_t(b)].cell(i)) = q; });
+    for (auto& f : m_u)
+      for_each_cell<D>(f.cells(), [&](const CellIndex& i) { Eigen::Map<Conserved>(f.cell(i)) = q; });
   }
+  /// Blocks of the global grid.
   [[nodiscard]] int blocks() const { return m_grid.size(); }
+  /// Blocks held by this rank; state()[l] is block partition().global_id(l).
+  [[nodiscard]] int local_blocks() const { return m_part.local_blocks(); }
+  [[nodiscard]] const parallel::BlockPartition& partition() const { return m_part; }
+  [[nodiscard]] bool owns(int b) const { return m_part.owns(b); }
+  [[nodiscard]] const C& communicator() const { return m_comm; }
+  /// Fields of the local blocks (ghosts included), in ascending global block order.
   [[nodiscard]] const State& state() const { return m_u; }
   [[nodiscard]] State& state() { return m_u; }
   [[nodiscard]] const mesh::MultiBlockGrid<D>& grid() const { return m_grid; }
-  [[nodiscard]] const mesh::CurvilinearGeometry<D>& geometry(int b) const { return m_geometry[std::size_t(b)]; }
+  /// Metrics of block b (global id; this rank must own it).
+  [[nodiscard]] const mesh::CurvilinearGeometry<D>& geometry(int b) const { return m_geometry[local(b)]; }
   [[nodiscard]] const gas_type& gas() const { return m_gas; }
   [[nodiscard]] const Primitive& free_stream() const { return m_free_stream; }
-  [[nodiscard]] Conserved cell(int b, const CellIndex& i) const {
-    return Eigen::Map<const Conserved>(m_u[std::size_t(b)].cell(i));
-  }
+  /// State of cell i of block b (global id; this rank must own it).
+  [[nodiscard]] Conserved cell(int b, const CellIndex& i) const { return Eigen::Map<const Conserved>(m_u[local(b)].cell(i)); }
+  /// Cells of the global grid.
   [[nodiscard]] Index total_cells() const {
     Index n = 0;
     for (const auto& g : m_grid.blocks) n += g.total_cells();
     return n;
   }
-
-  // --- residual -------------------------------------------------------------------------------
-  /// Fills halos and boundary ghosts of u, then k = du/dt (inviscid), block by block.
-  void residual(State& u, State& k) {
-    exchange_halos<D>(u, m_grid);
-    for (int b = 0; b < blocks(); ++b)
-      apply_boundaries<D, S>(u[std::size_t(b)], m_geometry[std::size_t(b)], m_grid.sides[std::size_t(b)], m_kernels,
-                             m_gas);
-    time::detail::ensure_layout(k, u);
-    for (int b = 0; b < blocks(); ++b) {
-      Field& kb = k[std::size_t(b)];
-      std::fill(kb.raw(), kb.raw() + kb.size(), 0.0);
-      add_inviscid_residual<D>(u[std::size_t(b)], kb, m_geometry[std::size_t(b)], m_recon, m_flux, m_gas);
-    }
+  /// Cells of this rank's blocks.
+  [[nodiscard]] Index local_cells() const {
+    Index n = 0;
+    for (const auto& geo : m_geometry) n += total(geo.cells());
+    return n;
   }
 
+  // --- residual -------------------------------------------------------------------------------
+  /// Fills halos and boundary ghosts of u (the local blocks), then k = du/dt (inviscid), block by
+  /// block. Collective when blocks have neighbours on other ranks.
+  void residual(State& u, State& k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    m_halo(u, m_comm);
+    const auto t1 = std::chrono::steady_clock::now();
+    time::detail::ensure_layout(k, u);
+    for_each_local_block([&](Index l) {
+      const auto ls = std::size_t(l);
+      const auto b = std::size_t(m_part.global_id(static_cast<int>(l)));
+      apply_boundaries<D, S>(u[ls], m_geometry[ls], m_grid.sides[b], m_kernels, m_gas);
+      Field& kb = k[ls];
+      std::fill(kb.raw(), kb.raw() + kb.size(), 0.0);
+      add_inviscid_residual<D>(u[ls], kb, m_geometry[ls], m_recon, m_flux, m_gas);
+    });
+    const auto t2 = std::chrono::steady_clock::now();
+    m_timings.halo_seconds += std::chrono::duration<double>(t1 - t0).count();
+    m_timings.total_seconds += std::chrono::duration<double>(t2 - t0).count();
+    ++m_timings.calls;
+  }
+
+  [[nodiscard]] const ResidualTimings& timings() const { return m_timings; }
+  void reset_timings() { m_timings = {}; }
+
   /// Local stable step of every cell: dt_i = cfl V_i / sum_d (|U_d| + c |l_d|), l_d the mean face
-  /// vector of the cell along d. Without local time stepping, all cells get the global minimum.
+  /// vector of the cell along d. Without local time stepping, all cells get the global minimum
+  /// (over all ranks). Collective.
   void update_time_steps() {
-    Real global = std::numeric_limits<Real>::infinity();
-    for (int b = 0; b < blocks(); ++b) {
-      const auto& geo = m_geometry[std::size_t(b)];
+    std::vector<Real> block_min(m_u.size(), std::numeric_limits<Real>::infinity());
+    for_each_local_block([&](Index l) {
+      const auto ls = std::size_t(l);
+      const auto& geo = m_geometry[ls];
+      const Field& ub = m_u[ls];
+      Real lo = std::numeric_limits<Real>::infinity();
       for_each_cell<D>(geo.cells(), [&](const CellIndex& i) {
-        const auto w = m_gas.to_primitive(cell(b, i));
+        const auto w = m_gas.to_primitive(Conserved(Eigen::Map<const Conserved>(ub.cell(i))));
         const Real c = m_gas.sound_speed(w);
         Real lambda = 0;
         for (int d = 0; d < D; ++d) {
           CellIndex hi = i;
           hi[d] += 1;
-          const Vector l = 0.5 * (geo.face(d, i).normal + geo.face(d, hi).normal);
+          const Vector lv = 0.5 * (geo.face(d, i).normal + geo.face(d, hi).normal);
           const Real lt = 0.5 * (geo.face(d, i).lt + geo.face(d, hi).lt);
-          lambda += std::abs(lt + l.dot(w.u)) + c * l.norm();
+          lambda += std::abs(lt + lv.dot(w.u)) + c * lv.norm();
         }
         const Real dt = m_options.cfl * geo.volume(i) / lambda;
-        m_dt[std::size_t(b)].cell(i)[0] = dt;
-        global = std::min(global, dt);
+        m_dt[ls].cell(i)[0] = dt;
+        lo = std::min(lo, dt);
       });
-    }
+      block_min[ls] = lo;
+    });
+    Real global = std::numeric_limits<Real>::infinity();
+    for (Real x : block_min) global = std::min(global, x);
+    global = parallel::allreduce_min(m_comm, global);
     if (!m_options.local_time_stepping)
       for (auto& f : m_dt) std::fill(f.raw(), f.raw() + f.size(), global);
     m_min_dt = global;
   }
 
   /// One explicit pseudo-time step with the local steps; returns the RMS density residual of
-  /// the state at the start of the step. Throws NonPhysicalState (state restored) on failure.
+  /// the state at the start of the step (over all ranks). Throws NonPhysicalState (state
+  /// restored) on failure, on every rank alike. Collective.
   Real pseudo_step() {
     update_time_steps();
     Real rms = 0;
@@ -170,15 +238,15 @@ class MultiBlockSolver {
         rms = density_rms(k);
         first = false;
       }
-      for (int b = 0; b < blocks(); ++b) {
-        Field& kb = k[std::size_t(b)];
-        const Field& dt = m_dt[std::size_t(b)];
-        for_each_cell<D>(m_geometry[std::size_t(b)].cells(), [&](const CellIndex& i) {
+      for_each_local_block([&](Index l) {
+        Field& kb = k[std::size_t(l)];
+        const Field& dt = m_dt[std::size_t(l)];
+        for_each_cell<D>(kb.cells(), [&](const CellIndex& i) {
           Real* r = kb.cell(i);
           const Real s = dt.cell(i)[0];
           for (int v = 0; v < n_vars; ++v) r[v] *= s;
         });
-      }
+      });
     };
     m_last_good = m_u;
     m_scheme.step(m_u, 1.0, rhs, m_work);  // pseudo time in units of the local step
@@ -197,18 +265,20 @@ class MultiBlockSolver {
 
   // --- forces and surface data ------------------------------------------------------------------
   /// Wall faces of every block side of kind slip_wall or no_slip_wall (2D), pressure taken in
-  /// the first cell (first-order extrapolation to the wall).
+  /// the first cell (first-order extrapolation to the wall). Collective: every rank gets the
+  /// whole surface, in global block order, the same values as one process would get.
   [[nodiscard]] std::vector<SurfacePoint> surface() const {
     static_assert(D == 2, "surface(): 2D for now");
-    std::vector<SurfacePoint> out;
+    constexpr int fields = 9;  // x, y, nx, ny, area, p, cp, block, index
+    std::vector<Real> mine;
     const Real q_inf = 0.5 * m_free_stream.rho * m_free_stream.u.squaredNorm();
-    for (int b = 0; b < blocks(); ++b) {
-      const auto& geo = m_geometry[std::size_t(b)];
+    for (int l = 0; l < local_blocks(); ++l) {
+      const int b = m_part.global_id(l);
+      const auto& geo = m_geometry[std::size_t(l)];
       const auto& g = m_grid.blocks[std::size_t(b)];
       for (int a = 0; a < D; ++a)
         for (mesh::Side s : {mesh::Side::low, mesh::Side::high}) {
-          const auto kind = m_grid.sides[std::size_t(b)](a, s).kind;
-          if (kind != mesh::SideKind::slip_wall && kind != mesh::SideKind::no_slip_wall) continue;
+          if (!is_wall(m_grid.sides[std::size_t(b)](a, s).kind)) continue;
           const int t = 1 - a;
           for (Index k = 0; k < geo.cells()[t]; ++k) {
             CellIndex c{}, f{};
@@ -216,29 +286,31 @@ class MultiBlockSolver {
             c[a] = s == mesh::Side::low ? 0 : geo.cells()[a] - 1;
             f[a] = s == mesh::Side::low ? 0 : geo.cells()[a];
             const auto& face = geo.face(a, f);
-            SurfacePoint p;
             CellIndex n0 = f, n1 = f;
             n1[t] += 1;
             const Vector xm = 0.5 * (g.node(n0) + g.node(n1));
-            p.x = xm[0];
-            p.y = xm[1];
             const Real sign = s == mesh::Side::low ? 1.0 : -1.0;  // into the fluid
-            p.area = face.area();
-            p.nx = sign * face.normal[0] / p.area;
-            p.ny = sign * face.normal[1] / p.area;
-            p.p = m_gas.to_primitive(cell(b, c)).p;
-            p.cp = (p.p - m_free_stream.p) / q_inf;
-            p.block = b;
-            p.index = k;
-            out.push_back(p);
+            const Real area = face.area();
+            const Real p = m_gas.to_primitive(cell(b, c)).p;
+            const Real row[fields] = {xm[0], xm[1], sign * face.normal[0] / area, sign * face.normal[1] / area, area,
+                                      p, (p - m_free_stream.p) / q_inf, Real(b), Real(k)};
+            mine.insert(mine.end(), row, row + fields);
           }
         }
+    }
+    std::vector<int> per_block(std::size_t(blocks()), 0);
+    for (int b = 0; b < blocks(); ++b) per_block[std::size_t(b)] = fields * static_cast<int>(wall_faces(b));
+    const std::vector<Real> all = gather_by_block(mine, per_block);
+    std::vector<SurfacePoint> out(all.size() / fields);
+    for (std::size_t m = 0; m < out.size(); ++m) {
+      const Real* r = all.data() + m * fields;
+      out[m] = SurfacePoint{r[0], r[1], r[2], r[3], r[4], r[5], r[6], static_cast<int>(r[7]), static_cast<Index>(r[8])};
     }
     return out;
   }
 
   /// Pressure force and moment on the walls; moment about (x_ref, y_ref), nose-up positive;
-  /// lift and drag relative to the free-stream direction.
+  /// lift and drag relative to the free-stream direction. Collective; the same on every rank.
   [[nodiscard]] ForceCoefficients forces(Real chord = 1, Real x_ref = 0.25, Real y_ref = 0) const {
     ForceCoefficients c;
     const Real q_inf = 0.5 * m_free_stream.rho * m_free_stream.u.squaredNorm();
@@ -260,61 +332,167 @@ class MultiBlockSolver {
   }
 
  private:
-  Real density_rms(const State& k) const {
-    Real s = 0;
-    Index n = 0;
-    for (int b = 0; b < blocks(); ++b)
-      for_each_cell<D>(m_geometry[std::size_t(b)].cells(), [&](const CellIndex& i) {
-        const Real r = k[std::size_t(b)].cell(i)[0];
-        s += r * r;
-        ++n;
-      });
-    return std::sqrt(s / static_cast<Real>(n));
+  /// Calls f(l) for every local block l. With OpenMP, the blocks go to the threads when there are
+  /// at least as many of them as threads, and each block's own line loops then run serially in
+  /// its thread (parallel::for_each_index does not nest); with fewer blocks than threads the
+  /// blocks run one after another, each with its line loops on all threads. Either way every
+  /// value is computed by the same operations, so the thread count never changes a result.
+  template <class Fn>
+  void for_each_local_block(Fn&& f) const {
+    const Index n = local_blocks();
+    if (n > 1 && n >= parallel::max_threads())
+      parallel::for_each_index(n, f);
+    else
+      for (Index l = 0; l < n; ++l) f(l);
   }
 
-  void check_physical() const {
+  static Index total(const CellIndex& n) {
+    Index p = 1;
+    for (int d = 0; d < D; ++d) p *= n[d];
+    return p;
+  }
+  static bool is_wall(mesh::SideKind k) { return k == mesh::SideKind::slip_wall || k == mesh::SideKind::no_slip_wall; }
+
+  /// Wall faces of block b (2D: the cells along each wall side).
+  Index wall_faces(int b) const {
+    Index n = 0;
+    for (int a = 0; a < D; ++a)
+      for (mesh::Side s : {mesh::Side::low, mesh::Side::high})
+        if (is_wall(m_grid.sides[std::size_t(b)](a, s).kind)) n += m_grid.blocks[std::size_t(b)].cells(1 - a);
+    return n;
+  }
+
+  std::size_t local(int b) const {
+    require(b >= 0 && b < blocks() && m_part.owns(b),
+            "MultiBlockSolver: block " + std::to_string(b) + " is not held by rank " + std::to_string(m_comm.rank()));
+    return std::size_t(m_part.local_index(b));
+  }
+
+  /// Every rank's per-block data, in global block order on every rank: `mine` holds this rank's
+  /// blocks one after another (ascending ids), per_block[b] Reals for block b (known everywhere).
+  /// Values are copied, not combined, so they arrive bit for bit. Collective.
+  std::vector<Real> gather_by_block(std::span<const Real> mine, const std::vector<int>& per_block) const {
+    std::vector<int> counts(std::size_t(m_comm.size()), 0);
+    for (int b = 0; b < blocks(); ++b) counts[std::size_t(m_part.owner(b))] += per_block[std::size_t(b)];
+    std::vector<int> offset(counts.size(), 0);
+    std::size_t total_count = 0;
+    for (std::size_t r = 0; r < counts.size(); ++r) {
+      offset[r] = static_cast<int>(total_count);
+      total_count += std::size_t(counts[r]);
+    }
+    std::vector<Real> all(total_count), out;
+    out.reserve(total_count);
+    m_comm.allgatherv(mine, all, counts);
+    // each rank's piece lists its blocks in ascending order, so walking the blocks in order
+    // consumes every piece front to back
     for (int b = 0; b < blocks(); ++b) {
-      bool bad = false;
-      CellIndex where{};
-      Primitive wb;
-      for_each_cell<D>(m_geometry[std::size_t(b)].cells(), [&](const CellIndex& i) {
-        if (bad) return;
-        const auto w = m_gas.to_primitive(cell(b, i));
-        if (!m_gas.is_physical(w)) {
-          bad = true;
-          where = i;
-          wb = w;
-        }
+      int& at = offset[std::size_t(m_part.owner(b))];
+      out.insert(out.end(), all.begin() + at, all.begin() + at + per_block[std::size_t(b)]);
+      at += per_block[std::size_t(b)];
+    }
+    return out;
+  }
+
+  /// Metrics of the local blocks. A folded block throws on its owner only, so the ranks agree on
+  /// the first failing block and all rebuild it to throw the same error as one process would.
+  void build_geometry() {
+    int first_bad = blocks();
+    for (int l = 0; l < local_blocks(); ++l) {
+      const int b = m_part.global_id(l);
+      try {
+        m_geometry.emplace_back(m_grid.blocks[std::size_t(b)]);
+      } catch (const std::exception&) {
+        first_bad = b;
+        break;
+      }
+    }
+    const Real bad = parallel::allreduce_min(m_comm, Real(first_bad));
+    if (bad < Real(blocks())) {
+      const mesh::CurvilinearGeometry<D> again(m_grid.blocks[std::size_t(bad)]);  // throws
+      throw std::logic_error("MultiBlockSolver: block " + std::to_string(int(bad)) + " failed on its owner only");
+    }
+  }
+
+  /// RMS of the density residual over all cells of all ranks: per-block sums in cell order, then
+  /// the sum over blocks in global block order, so the number is the same for any partition
+  /// and thread count.
+  Real density_rms(const State& k) const {
+    std::vector<Real> sums(k.size(), 0.0);
+    for_each_local_block([&](Index l) {
+      Real s = 0;
+      const Field& kb = k[std::size_t(l)];
+      for_each_cell<D>(kb.cells(), [&](const CellIndex& i) {
+        const Real r = kb.cell(i)[0];
+        s += r * r;
       });
-      if (!bad) continue;
+      sums[std::size_t(l)] = s;
+    });
+    const std::vector<Real> all = gather_by_block(sums, std::vector<int>(std::size_t(blocks()), 1));
+    Real s = 0;
+    for (Real x : all) s += x;
+    return std::sqrt(s / static_cast<Real>(total_cells()));
+  }
+
+  /// Throws NonPhysicalState for the first non-physical cell in global block order (cell order
+  /// within the block), on every rank with the same message.
+  void check_physical() const {
+    constexpr int fields = 2 * D + 3;  // flag, cell index, rho, p, centroid
+    std::vector<Real> mine(m_u.size() * fields, 0.0);
+    for_each_local_block([&](Index l) {
+      const Field& ub = m_u[std::size_t(l)];
+      Real* row = mine.data() + l * fields;
+      for_each_cell<D>(ub.cells(), [&](const CellIndex& i) {
+        if (row[0] != 0) return;
+        const auto w = m_gas.to_primitive(Conserved(Eigen::Map<const Conserved>(ub.cell(i))));
+        if (m_gas.is_physical(w)) return;
+        row[0] = 1;
+        const Vector x = m_geometry[std::size_t(l)].centroid(i);
+        for (int d = 0; d < D; ++d) {
+          row[1 + d] = Real(i[d]);
+          row[D + 3 + d] = x[d];
+        }
+        row[D + 1] = w.rho;
+        row[D + 2] = w.p;
+      });
+    });
+    const std::vector<Real> all = gather_by_block(mine, std::vector<int>(std::size_t(blocks()), fields));
+    for (int b = 0; b < blocks(); ++b) {
+      const Real* row = all.data() + std::size_t(b) * fields;
+      if (row[0] == 0) continue;
+      CellIndex where{};
+      for (int d = 0; d < D; ++d) where[d] = static_cast<Index>(row[1 + d]);
+      const Real rho = row[D + 1], p = row[D + 2];
       std::ostringstream os;
       os.precision(10);
       os << "non-physical state in block " << b << ", cell (";
       for (int d = 0; d < D; ++d) os << (d ? ", " : "") << where[d];
-      const Vector x = m_geometry[std::size_t(b)].centroid(where);
       os << ") at x = (";
-      for (int d = 0; d < D; ++d) os << (d ? ", " : "") << x[d];
-      os << "), pseudo iteration " << m_iterations + 1 << ": density = " << wb.rho << ", pressure = " << wb.p
+      for (int d = 0; d < D; ++d) os << (d ? ", " : "") << row[D + 3 + d];
+      os << "), pseudo iteration " << m_iterations + 1 << ": density = " << rho << ", pressure = " << p
          << "; the state of the previous iteration is kept";
       std::vector<Index> idx{b};
       idx.insert(idx.end(), where.begin(), where.end());
-      throw NonPhysicalState(os.str(), idx, static_cast<Real>(m_iterations + 1), static_cast<Real>(m_iterations),
-                             wb.rho, wb.p);
+      throw NonPhysicalState(os.str(), idx, static_cast<Real>(m_iterations + 1), static_cast<Real>(m_iterations), rho,
+                             p);
     }
   }
 
   mesh::MultiBlockGrid<D> m_grid;
-  std::vector<mesh::CurvilinearGeometry<D>> m_geometry;
+  std::vector<mesh::CurvilinearGeometry<D>> m_geometry;  ///< local blocks
   gas_type m_gas;
   [[no_unique_address]] R m_recon;
   [[no_unique_address]] F m_flux;
   [[no_unique_address]] T m_scheme;
   MultiBlockOptions m_options;
   Primitive m_free_stream;
+  mutable C m_comm;  ///< collectives in const members (surface, forces)
+  parallel::BlockPartition m_part;
+  HaloExchange<D, C> m_halo;
   BoundaryKernels<D, S> m_kernels;
   State m_u, m_last_good;
   std::vector<Field> m_dt;
   std::array<State, 3> m_work;
+  ResidualTimings m_timings;
   Index m_iterations = 0;
   Real m_min_dt = 0;
 };

@@ -1,0 +1,161 @@
+// Interface ghost layers of distributed blocks: each rank holds the fields of the blocks it owns
+// (parallel/block_partition.hpp). A ghost slab whose neighbour block lives on the same rank is
+// copied directly, exactly as exchange_halos (solver/halo.hpp) does; one whose neighbour lives on
+// another rank arrives as a message packed by that rank in the receiver's slab order. Both copy
+// Reals without arithmetic, so the ghosts get the values of the serial exchange bit for bit.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "hilde/core/assert.hpp"
+#include "hilde/core/types.hpp"
+#include "hilde/mesh/block_topology.hpp"
+#include "hilde/parallel/block_partition.hpp"
+#include "hilde/parallel/communicator.hpp"
+#include "hilde/solver/block_field.hpp"
+#include "hilde/solver/halo.hpp"
+
+namespace hilde::solver {
+
+/// Halo exchange plan of one rank: local copies, receives and sends of interface ghost slabs.
+/// A message fills the ghost slab (block b, axis a, side s) of its receiver and carries the tag
+/// (b D + a) 2 + s, unique per slab, so several slabs between the same two ranks (even between
+/// the same two blocks, as across a periodic seam of two blocks) never mix.
+/// \tparam D dimension \tparam C communicator (parallel::Communicator)
+template <int D, parallel::Communicator C = parallel::SerialCommunicator>
+class HaloExchange {
+ public:
+  HaloExchange() = default;
+  /// \param topo the global grid (validated) \param part this rank's blocks
+  HaloExchange(const mesh::MultiBlockGrid<D>& topo, const parallel::BlockPartition& part)
+      : m_max_tag(2 * D * topo.size() - 1) {
+    require(part.blocks() == topo.size(), "HaloExchange: the partition has another number of blocks than the grid");
+    for (int l = 0; l < part.local_blocks(); ++l) {
+      const int b = part.global_id(l);
+      for (int a = 0; a < D; ++a)
+        for (mesh::Side s : {mesh::Side::low, mesh::Side::high}) {
+          const auto& sp = topo.sides[static_cast<std::size_t>(b)](a, s);
+          if (!sp.is_interface()) continue;
+          const int nb = sp.neighbour;
+          // receives and local copies: the ghosts of local block b from nb
+          if (part.owns(nb))
+            m_copies.push_back({l, a, s, part.local_index(nb), -1});
+          else
+            m_recvs.push_back({l, a, s, part.owner(nb), tag(b, a, s)});
+          // sends: b's interior near side s fills the ghosts of nb's opposite side
+          if (!part.owns(nb)) {
+            const mesh::Side o = s == mesh::Side::low ? mesh::Side::high : mesh::Side::low;
+            m_sends.push_back({l, a, o, part.owner(nb), tag(nb, a, o)});
+          }
+        }
+    }
+  }
+
+  /// Fills the interface ghost layers of the local blocks `u` (u[l] is local block l). Collective
+  /// over the ranks that share interfaces. With `with_corners`, a slab carries the neighbour's
+  /// transverse ghosts as they are when the call starts (see exchange_halos for why corners need
+  /// the call repeated; after D calls both give the same corners).
+  void operator()(std::vector<BlockField<D>>& u, C& comm, bool with_corners = false) {
+    require(m_max_tag <= comm.max_tag(), "HaloExchange: " + std::to_string(m_max_tag) +
+                                             " exceeds the communicator's largest tag");
+    // buffers: receives first, then sends; offsets in Reals
+    std::size_t n_recv = 0, n_send = 0;
+    m_recv_offset.clear();
+    m_send_offset.clear();
+    for (const auto& m : m_recvs) {
+      m_recv_offset.push_back(n_recv);
+      n_recv += slab_size(u[static_cast<std::size_t>(m.local)], m.axis, with_corners);
+    }
+    for (const auto& m : m_sends) {
+      m_send_offset.push_back(n_send);
+      n_send += slab_size(u[static_cast<std::size_t>(m.local)], m.axis, with_corners);
+    }
+    m_recv_buf.resize(n_recv);
+    m_send_buf.resize(n_send);
+    m_requests.clear();
+    for (std::size_t k = 0; k < m_recvs.size(); ++k) {
+      const auto& m = m_recvs[k];
+      const std::size_t n = slab_size(u[static_cast<std::size_t>(m.local)], m.axis, with_corners);
+      m_requests.push_back(comm.irecv(std::span<Real>(m_recv_buf.data() + m_recv_offset[k], n), m.peer, m.tag));
+    }
+    for (std::size_t k = 0; k < m_sends.size(); ++k) {
+      const auto& m = m_sends[k];
+      const BlockField<D>& un = u[static_cast<std::size_t>(m.local)];
+      Real* out = m_send_buf.data() + m_send_offset[k];
+      const int nv = un.n_vars();
+      const int a = m.axis;
+      const mesh::Side s = m.side;  // the receiver's side; enumerated in the receiver's order
+      detail::for_each_side_cell<D>(un, a, s, with_corners, [&](const std::array<Index, D>& i, Index g) {
+        std::array<Index, D> src = i;
+        src[a] = s == mesh::Side::low ? un.cells(a) - g : g - 1;
+        const Real* from = un.cell(src);
+        for (int v = 0; v < nv; ++v) *out++ = from[v];
+      });
+      const std::size_t n = slab_size(un, a, with_corners);
+      m_requests.push_back(comm.isend(std::span<const Real>(m_send_buf.data() + m_send_offset[k], n), m.peer, m.tag));
+    }
+    // local neighbours while the messages travel, in the serial exchange's order
+    for (const auto& m : m_copies) copy_local(u, m, with_corners);
+    comm.wait_all(m_requests);
+    for (std::size_t k = 0; k < m_recvs.size(); ++k) {
+      const auto& m = m_recvs[k];
+      BlockField<D>& ub = u[static_cast<std::size_t>(m.local)];
+      const Real* in = m_recv_buf.data() + m_recv_offset[k];
+      const int nv = ub.n_vars();
+      detail::for_each_side_cell<D>(ub, m.axis, m.side, with_corners, [&](const std::array<Index, D>& i, Index) {
+        Real* to = ub.cell(i);
+        for (int v = 0; v < nv; ++v) to[v] = *in++;
+      });
+    }
+  }
+
+  /// Slabs this rank receives from, sends to other ranks, and copies locally per exchange.
+  [[nodiscard]] std::size_t receives() const { return m_recvs.size(); }
+  [[nodiscard]] std::size_t sends() const { return m_sends.size(); }
+  [[nodiscard]] std::size_t local_copies() const { return m_copies.size(); }
+
+ private:
+  struct Slab {
+    int local;   ///< local block whose ghosts are filled (copies, receives) or that is packed (sends)
+    int axis;
+    mesh::Side side;  ///< side of the ghosts being filled (for sends: the receiver's side)
+    int peer;    ///< rank (messages) or local source block (copies)
+    int tag;
+  };
+
+  static int tag(int b, int a, mesh::Side s) { return (b * D + a) * 2 + static_cast<int>(s); }
+
+  static std::size_t slab_size(const BlockField<D>& f, int axis, bool with_corners) {
+    std::size_t n = static_cast<std::size_t>(f.ghosts()) * static_cast<std::size_t>(f.n_vars());
+    for (int t = 0; t < D; ++t)
+      if (t != axis) n *= static_cast<std::size_t>(f.cells(t) + (with_corners ? 2 * f.ghosts() : 0));
+    return n;
+  }
+
+  static void copy_local(std::vector<BlockField<D>>& u, const Slab& m, bool with_corners) {
+    auto& ub = u[static_cast<std::size_t>(m.local)];
+    const auto& un = u[static_cast<std::size_t>(m.peer)];
+    const int nv = ub.n_vars();
+    const int a = m.axis;
+    const mesh::Side s = m.side;
+    detail::for_each_side_cell<D>(ub, a, s, with_corners, [&](const std::array<Index, D>& i, Index g) {
+      std::array<Index, D> src = i;
+      src[a] = s == mesh::Side::low ? un.cells(a) - g : g - 1;
+      const Real* from = un.cell(src);
+      Real* to = ub.cell(i);
+      for (int v = 0; v < nv; ++v) to[v] = from[v];
+    });
+  }
+
+  std::vector<Slab> m_copies, m_recvs, m_sends;
+  std::vector<std::size_t> m_recv_offset, m_send_offset;
+  std::vector<Real> m_recv_buf, m_send_buf;
+  std::vector<typename C::Request> m_requests;
+  int m_max_tag = 0;
+};
+
+}  // namespace hilde::solver

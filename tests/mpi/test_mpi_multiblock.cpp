@@ -1,0 +1,200 @@
+// The ellipse O-grid case split 4 x 2 and distributed over however many ranks mpirun starts
+// (ctest runs 1, 2 and 4): the states are bitwise those of a single-block run computed on every
+// rank, the residual history is that run's to round-off and bitwise that of the 4 x 2 split in one
+// process, forces and surface data agree, and 1 or 2 OpenMP threads change nothing. Also the
+// distributed halo exchange against the serial one, and a non-physical state failing alike on
+// every rank. Every check is a CHECK, never a REQUIRE: a rank leaving a test case early would
+// leave the others waiting in a collective.
+#define CATCH_CONFIG_RUNNER
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "hilde/flux/low_diffusion_ecusp.hpp"
+#include "hilde/parallel/block_partition.hpp"
+#include "hilde/parallel/communicator.hpp"
+#include "hilde/parallel/mpi_communicator.hpp"
+#include "hilde/reconstruction/weno5.hpp"
+#include "hilde/solver/halo.hpp"
+#include "hilde/solver/halo_exchange.hpp"
+#include "hilde/solver/multiblock_solver.hpp"
+#include "support/ellipse_ogrid.hpp"
+
+#if defined(HILDE_USE_OPENMP) && defined(_OPENMP)
+#include <omp.h>
+#endif
+
+using namespace hilde;
+
+namespace {
+using Mpi = parallel::MpiCommunicator;
+using Serial = parallel::SerialCommunicator;
+template <class C>
+using Solver = solver::MultiBlockSolver<2, reconstruction::Weno5, flux::LowDiffusionECusp, time::SspRk3, 0, C>;
+using Fields = std::vector<solver::BlockField<2>>;
+
+constexpr Index ni = 48, nj = 24;
+constexpr int steps = 20;
+
+Solver<Mpi> distributed() {
+  return Solver<Mpi>(testing::ellipse_blocks(ni, nj, {4, 2}), testing::ellipse_free_stream(0.02), {}, {}, {}, {}, {},
+                     Mpi{});
+}
+
+/// Largest |difference| between the distributed blocks and the single block they came from.
+template <class A, class B>
+Real max_state_difference(const A& dist, const B& one) {
+  Real diff = 0;
+  for (int l = 0; l < dist.local_blocks(); ++l) {
+    const int b = dist.partition().global_id(l);
+    const auto o = dist.grid().origin[std::size_t(b)];
+    solver::for_each_cell<2>(dist.geometry(b).cells(), [&](const std::array<Index, 2>& i) {
+      diff = std::max(diff, (dist.cell(b, i) - one.cell(0, {i[0] + o[0], i[1] + o[1]})).cwiseAbs().maxCoeff());
+    });
+  }
+  return diff;
+}
+
+bool same_bits(const solver::BlockField<2>& a, const solver::BlockField<2>& b) {
+  return a.size() == b.size() && std::memcmp(a.raw(), b.raw(), a.size() * sizeof(Real)) == 0;
+}
+}  // namespace
+
+TEST_CASE("the blocks are spread over all ranks", "[mpi]") {
+  Mpi comm;
+  const auto s = distributed();
+  CHECK(comm.allreduce_sum(Real(s.local_blocks())) == 8.0);
+  CHECK(comm.allreduce_sum(Real(s.local_cells())) == Real(ni * nj));
+  CHECK(s.local_blocks() == (comm.size() >= 8 ? (comm.rank() < 8 ? 1 : 0) : 8 / comm.size() + (comm.rank() < 8 % comm.size())));
+}
+
+TEST_CASE("distributed halo exchange fills the ghosts of the serial one bitwise", "[mpi][halo]") {
+  Mpi comm;
+  const auto mb = testing::ellipse_blocks(24, 12, {4, 2});
+  Fields global;
+  for (int b = 0; b < mb.size(); ++b) {
+    solver::BlockField<2> f(mb.blocks[std::size_t(b)].cells(), 3, 4);
+    for (std::size_t m = 0; m < f.size(); ++m) f.raw()[m] = 1000.0 * b + 1e-3 * static_cast<Real>(m) + 1e-9;
+    global.push_back(f);
+  }
+  std::vector<Index> cells;
+  for (const auto& g : mb.blocks) cells.push_back(g.total_cells());
+  const parallel::BlockPartition part(parallel::partition_blocks(cells, comm.size()), comm.rank(), comm.size());
+  Fields local;
+  for (int l = 0; l < part.local_blocks(); ++l) local.push_back(global[std::size_t(part.global_id(l))]);
+  solver::HaloExchange<2, Mpi> halo(mb, part);
+
+  solver::exchange_halos<2>(global, mb);
+  halo(local, comm);
+  for (int l = 0; l < part.local_blocks(); ++l)
+    CHECK(same_bits(local[std::size_t(l)], global[std::size_t(part.global_id(l))]));
+
+  // corners read the neighbours' transverse ghosts: equal once those are final (2 calls in 2D)
+  for (int call = 0; call < 2; ++call) {
+    solver::exchange_halos<2>(global, mb, true);
+    halo(local, comm, true);
+  }
+  for (int l = 0; l < part.local_blocks(); ++l)
+    CHECK(same_bits(local[std::size_t(l)], global[std::size_t(part.global_id(l))]));
+}
+
+TEST_CASE("4 x 2 blocks on any number of ranks reproduce the single-block run", "[mpi][multiblock]") {
+  Mpi comm;
+  Solver<Serial> one(testing::ellipse_blocks(ni, nj, {1, 1}), testing::ellipse_free_stream(0.02));
+  Solver<Serial> eight(testing::ellipse_blocks(ni, nj, {4, 2}), testing::ellipse_free_stream(0.02));
+  auto dist = distributed();
+  Real worst_rel = 0;
+  int history_bitwise = 0;
+  for (int it = 0; it < steps; ++it) {
+    const Real r1 = one.pseudo_step(), r8 = eight.pseudo_step(), rd = dist.pseudo_step();
+    worst_rel = std::max(worst_rel, std::abs(rd - r1) / std::abs(r1));
+    history_bitwise += rd == r8;
+    CHECK(rd == Approx(r1).epsilon(1e-13));
+  }
+  INFO("rank " << comm.rank() << " of " << comm.size() << ": largest relative residual difference " << worst_rel);
+  CHECK(history_bitwise == steps);  // the same sums in the same order as the 4 x 2 split in one process
+  CHECK(max_state_difference(dist, one) == 0.0);
+  CHECK(dist.min_time_step() == one.min_time_step());
+
+  const auto fd = dist.forces(), f1 = one.forces();
+  CHECK(fd.cl == f1.cl);
+  CHECK(fd.cd == f1.cd);
+  CHECK(fd.cm == f1.cm);
+  const auto sd = dist.surface(), s8 = eight.surface();
+  CHECK(sd.size() == std::size_t(ni));
+  CHECK(sd.size() == s8.size());
+  bool same_surface = sd.size() == s8.size();
+  for (std::size_t m = 0; same_surface && m < sd.size(); ++m)
+    same_surface = sd[m].x == s8[m].x && sd[m].y == s8[m].y && sd[m].nx == s8[m].nx && sd[m].ny == s8[m].ny &&
+                   sd[m].area == s8[m].area && sd[m].p == s8[m].p && sd[m].cp == s8[m].cp &&
+                   sd[m].block == s8[m].block && sd[m].index == s8[m].index;
+  CHECK(same_surface);
+}
+
+TEST_CASE("1 and 2 OpenMP threads give the same history and states", "[mpi][openmp]") {
+#if defined(HILDE_USE_OPENMP) && defined(_OPENMP)
+  const int saved = omp_get_max_threads();
+  auto run = [](int threads, std::vector<Real>& history) {
+    omp_set_num_threads(threads);
+    auto s = distributed();
+    for (int it = 0; it < steps; ++it) history.push_back(s.pseudo_step());
+    return s.state();
+  };
+  std::vector<Real> h1, h2;
+  const Fields u1 = run(1, h1), u2 = run(2, h2);
+  omp_set_num_threads(saved);
+  CHECK(h1 == h2);
+  CHECK(u1.size() == u2.size());
+  for (std::size_t l = 0; l < std::min(u1.size(), u2.size()); ++l) CHECK(same_bits(u1[l], u2[l]));
+#else
+  WARN("built without OpenMP: nothing to compare");
+#endif
+}
+
+TEST_CASE("a non-physical state fails on every rank as in one process", "[mpi][multiblock]") {
+  Mpi comm;
+  Solver<Serial> eight(testing::ellipse_blocks(ni, nj, {4, 2}), testing::ellipse_free_stream(0.02));
+  auto dist = distributed();
+  for (int it = 0; it < 3; ++it) {
+    (void)eight.pseudo_step();
+    (void)dist.pseudo_step();
+  }
+  // negative pressure in the middle of block 5
+  auto spoil = [](auto& s) {
+    if (!s.owns(5)) return;
+    Real* q = s.state()[std::size_t(s.partition().local_index(5))].cell({6, 6});
+    q[3] = 0.1 * (q[1] * q[1] + q[2] * q[2]) / q[0];
+  };
+  spoil(eight);
+  spoil(dist);
+  Fields before = dist.state();
+  std::string serial_what, dist_what;
+  try {
+    (void)eight.pseudo_step();
+  } catch (const solver::NonPhysicalState& e) {
+    serial_what = e.what();
+  }
+  try {
+    (void)dist.pseudo_step();
+  } catch (const solver::NonPhysicalState& e) {
+    dist_what = e.what();
+  }
+  INFO("rank " << comm.rank() << ": " << dist_what);
+  CHECK_FALSE(serial_what.empty());
+  CHECK(dist_what == serial_what);
+  bool restored = before.size() == dist.state().size();
+  for (std::size_t l = 0; restored && l < before.size(); ++l) restored = same_bits(before[l], dist.state()[l]);
+  CHECK(restored);
+}
+
+int main(int argc, char* argv[]) {
+  const parallel::MpiSession session(argc, argv);
+  const int failed = Catch::Session().run(argc, argv);
+  // the program fails if any rank failed
+  Mpi world;
+  return world.allreduce_max(Real(failed)) > 0 ? 1 : 0;
+}

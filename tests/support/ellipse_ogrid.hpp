@@ -1,0 +1,52 @@
+// The ellipse O-grid case of the multi-block tests and benchmarks: a 12 % thick ellipse
+// (semi-axes 0.5, 0.06) inside a circle of radius 20, geometric wall-normal growth, the O-cut as
+// a periodic seam, split into N x M blocks; and its free stream (M = 0.5 at angle alpha).
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+
+#include "hilde/core/types.hpp"
+#include "hilde/gas/ideal_gas.hpp"
+#include "hilde/mesh/block_topology.hpp"
+#include "hilde/mesh/structured_grid.hpp"
+
+namespace hilde::testing {
+
+/// O-grid of ni x nj cells between the ellipse and the far-field circle; ratio 1.15 wall-normal.
+inline mesh::StructuredGrid<2> ellipse_ogrid(Index ni, Index nj) {
+  constexpr Real pi = 3.14159265358979323846;
+  mesh::StructuredGrid<2> g({ni, nj});
+  const Real q = 1.15;
+  for (Index i = 0; i <= ni; ++i)
+    for (Index j = 0; j <= nj; ++j) {
+      const Real th = -2 * pi * Real(i % ni) / Real(ni);  // i = ni is node 0 again: the seam
+      const Real s = (std::pow(q, Real(j)) - 1) / (std::pow(q, Real(nj)) - 1);
+      const Eigen::Vector2d a(0.5 * std::cos(th), 0.06 * std::sin(th)), b(20 * std::cos(th), 20 * std::sin(th));
+      g.set_node({i, j}, a + s * (b - a));
+    }
+  return g;
+}
+
+/// The O-grid split into parts[0] x parts[1] blocks: seam along axis 0, slip wall at j = 0, far
+/// field at j = nj.
+inline mesh::MultiBlockGrid<2> ellipse_blocks(Index ni, Index nj, std::array<int, 2> parts) {
+  mesh::BlockSides<2> s;
+  s(0, mesh::Side::low) = {mesh::SideKind::interface, 0};
+  s(0, mesh::Side::high) = {mesh::SideKind::interface, 0};
+  s(1, mesh::Side::low) = {mesh::SideKind::slip_wall, -1};
+  s(1, mesh::Side::high) = {mesh::SideKind::far_field, -1};
+  return mesh::split_block<2>(ellipse_ogrid(ni, nj), s, parts);
+}
+
+/// Free stream of unit density and speed at angle alpha (radians), Mach 0.5.
+inline gas::IdealGas<2>::Primitive ellipse_free_stream(Real alpha) {
+  gas::IdealGas<2>::Primitive w;
+  w.rho = 1;
+  w.u << std::cos(alpha), std::sin(alpha);
+  w.p = 1 / (1.4 * 0.5 * 0.5);
+  return w;
+}
+
+}  // namespace hilde::testing
