@@ -66,6 +66,9 @@ if(HILDE_INSTALL)
   export(EXPORT hildeTargets NAMESPACE hilde:: FILE ${PROJECT_BINARY_DIR}/hildeTargets.cmake)
 endif()
 
+# TOML case files (io/case_file.hpp): the opt-in target hilde::toml and its install rules.
+include(cmake/HildeToml.cmake)
+
 # --- own targets -----------------------------------------------------------------------------------
 include(cmake/HildeTesting.cmake)
 

@@ -18,6 +18,12 @@ endfunction()
 file(GLOB_RECURSE HILDE_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 hilde_add_test_executable(hilde_unit unit ${HILDE_UNIT_SOURCES})
 
+# Case files need toml11: their test is an executable of its own, so hilde_unit stays toml11-free.
+if(TARGET hilde::toml)
+  hilde_add_test_executable(hilde_toml_unit unit toml/test_case_file.cpp)
+  target_link_libraries(hilde_toml_unit PRIVATE hilde::toml)
+endif()
+
 file(GLOB HILDE_CONVERGENCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/convergence/*.cpp)
 if(HILDE_CONVERGENCE_SOURCES)
   hilde_add_test_executable(hilde_convergence convergence ${HILDE_CONVERGENCE_SOURCES})
@@ -33,6 +39,9 @@ endif()
 # Every public header compiles on its own: one generated TU per header.
 file(GLOB_RECURSE HILDE_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/include/hilde/*.hpp)
+if(NOT TARGET hilde::toml)  # these two include <toml.hpp>
+  list(FILTER HILDE_PUBLIC_HEADERS EXCLUDE REGEX "^hilde/io/(case_file|detail/case_file_text)\\.hpp$")
+endif()
 set(_surrogates "")
 foreach(h ${HILDE_PUBLIC_HEADERS})
   string(REPLACE "/" "_" _n ${h})
@@ -43,6 +52,9 @@ foreach(h ${HILDE_PUBLIC_HEADERS})
 endforeach()
 add_library(hilde_header_check OBJECT ${_surrogates})
 target_link_libraries(hilde_header_check PRIVATE hilde::hilde)
+if(TARGET hilde::toml)
+  target_link_libraries(hilde_header_check PRIVATE hilde::toml)
+endif()
 hilde_target_options(hilde_header_check)
 
 # find_package(hilde) from an installed prefix: install this tree, build a consumer against it.
@@ -78,8 +90,10 @@ if(MPI_CXX_FOUND)
     add_test(NAME mpi:multiblock_np${n}_omp2
              COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe --bind-to none ${MPIEXEC_NUMPROC_FLAG}
                      ${n} $<TARGET_FILE:hilde_mpi_multiblock>)
+    # passive waiting: spinning threads of oversubscribed ranks made this run 10x slower on a
+    # loaded machine; results do not depend on the wait policy
     set_tests_properties(mpi:multiblock_np${n}_omp2 PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 600
-                         ENVIRONMENT OMP_NUM_THREADS=2)
+                         ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
   endforeach()
 else()
   # without MPI the one MPI header cannot compile: leave its generated TU out of the check
