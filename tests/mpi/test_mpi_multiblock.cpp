@@ -12,6 +12,7 @@
 #include <cstring>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hilde/flux/low_diffusion_ecusp.hpp"
@@ -74,7 +75,9 @@ TEST_CASE("the blocks are spread over all ranks", "[mpi]") {
 
 TEST_CASE("distributed halo exchange fills the ghosts of the serial one bitwise", "[mpi][halo]") {
   Mpi comm;
-  const auto mb = testing::ellipse_blocks(24, 12, {4, 2});
+  // 25 x 13 cells: blocks of 7 or 6 cells, so neighbours differ in size (and strides) along the interface
+  const auto size = GENERATE(std::pair<Index, Index>{24, 12}, std::pair<Index, Index>{25, 13});
+  const auto mb = testing::ellipse_blocks(size.first, size.second, {4, 2});
   Fields global;
   for (int b = 0; b < mb.size(); ++b) {
     solver::BlockField<2> f(mb.blocks[std::size_t(b)].cells(), 3, 4);

@@ -21,6 +21,65 @@
 
 namespace hilde::solver {
 
+namespace detail {
+/// Storage offsets of one side slab of a field, visited in the order of for_each_side_cell
+/// (ghost layer m = 1..g along `axis`, last axis fastest), as start + sum_t k_t step_t. With
+/// `ghost_side` the slab is the field's own ghost layers at `side`; without, it is the interior
+/// layers that fill a neighbour's ghosts at `side` (layer m: index n - m for a low side, m - 1 for
+/// a high side). Walking offsets instead of indices makes the copies a few strided loops.
+template <int D>
+struct SlabWalk {
+  Index start = 0;
+  std::array<Index, D> step{}, ext{};
+
+  SlabWalk(const BlockField<D>& f, int axis, mesh::Side side, bool with_corners, bool ghost_side) {
+    const Index g = f.ghosts();
+    const bool low = side == mesh::Side::low;
+    std::array<Index, D> a{};  // allocated index of the first visited cell
+    for (int t = 0; t < D; ++t) {
+      if (t == axis) {
+        ext[t] = g;
+        step[t] = (low ? -1 : 1) * f.stride(t);  // layer m + 1 lies one cell further out
+        a[t] = ghost_side ? (low ? g - 1 : g + f.cells(t)) : (low ? g + f.cells(t) - 1 : g);
+      } else {
+        ext[t] = f.cells(t) + (with_corners ? 2 * g : 0);
+        step[t] = f.stride(t);
+        a[t] = with_corners ? 0 : g;
+      }
+    }
+    start = f.offset(a);
+  }
+
+  /// Calls fn(offset) for every cell of the slab, in order.
+  template <class Fn>
+  void operator()(Fn&& fn) const {
+    walk(*this, *this, [&](Index o, Index) { fn(o); });
+  }
+
+  /// Walks two slabs of the same extents (a ghost slab and the interior slab that fills it, whose
+  /// fields may differ in size along the interface axis, hence in strides) in lockstep:
+  /// fn(offset in a, offset in b).
+  template <class Fn>
+  static void walk(const SlabWalk& a, const SlabWalk& b, Fn&& fn) {
+    const auto& e = a.ext;
+    if constexpr (D == 1) {
+      for (Index k0 = 0; k0 < e[0]; ++k0) fn(a.start + k0 * a.step[0], b.start + k0 * b.step[0]);
+    } else if constexpr (D == 2) {
+      for (Index k0 = 0; k0 < e[0]; ++k0) {
+        Index oa = a.start + k0 * a.step[0], ob = b.start + k0 * b.step[0];
+        for (Index k1 = 0; k1 < e[1]; ++k1, oa += a.step[1], ob += b.step[1]) fn(oa, ob);
+      }
+    } else {
+      for (Index k0 = 0; k0 < e[0]; ++k0)
+        for (Index k1 = 0; k1 < e[1]; ++k1) {
+          Index oa = a.start + k0 * a.step[0] + k1 * a.step[1], ob = b.start + k0 * b.step[0] + k1 * b.step[1];
+          for (Index k2 = 0; k2 < e[2]; ++k2, oa += a.step[2], ob += b.step[2]) fn(oa, ob);
+        }
+    }
+  }
+};
+}  // namespace detail
+
 /// Halo exchange plan of one rank: local copies, receives and sends of interface ghost slabs.
 /// A message fills the ghost slab (block b, axis a, side s) of its receiver and carries the tag
 /// (b D + a) 2 + s, unique per slab, so several slabs between the same two ranks (even between
@@ -87,15 +146,12 @@ class HaloExchange {
       const BlockField<D>& un = u[static_cast<std::size_t>(m.local)];
       Real* out = m_send_buf.data() + m_send_offset[k];
       const int nv = un.n_vars();
-      const int a = m.axis;
-      const mesh::Side s = m.side;  // the receiver's side; enumerated in the receiver's order
-      detail::for_each_side_cell<D>(un, a, s, with_corners, [&](const std::array<Index, D>& i, Index g) {
-        std::array<Index, D> src = i;
-        src[a] = s == mesh::Side::low ? un.cells(a) - g : g - 1;
-        const Real* from = un.cell(src);
-        for (int v = 0; v < nv; ++v) *out++ = from[v];
+      const Real* from = un.raw();
+      // the receiver's side, so the cells come in the order the receiver unpacks them
+      detail::SlabWalk<D>(un, m.axis, m.side, with_corners, false)([&](Index o) {
+        for (int v = 0; v < nv; ++v) *out++ = from[o + v];
       });
-      const std::size_t n = slab_size(un, a, with_corners);
+      const std::size_t n = slab_size(un, m.axis, with_corners);
       m_requests.push_back(comm.isend(std::span<const Real>(m_send_buf.data() + m_send_offset[k], n), m.peer, m.tag));
     }
     // local neighbours while the messages travel, in the serial exchange's order
@@ -106,9 +162,9 @@ class HaloExchange {
       BlockField<D>& ub = u[static_cast<std::size_t>(m.local)];
       const Real* in = m_recv_buf.data() + m_recv_offset[k];
       const int nv = ub.n_vars();
-      detail::for_each_side_cell<D>(ub, m.axis, m.side, with_corners, [&](const std::array<Index, D>& i, Index) {
-        Real* to = ub.cell(i);
-        for (int v = 0; v < nv; ++v) to[v] = *in++;
+      Real* to = ub.raw();
+      detail::SlabWalk<D>(ub, m.axis, m.side, with_corners, true)([&](Index o) {
+        for (int v = 0; v < nv; ++v) to[o + v] = *in++;
       });
     }
   }
@@ -140,14 +196,12 @@ class HaloExchange {
     auto& ub = u[static_cast<std::size_t>(m.local)];
     const auto& un = u[static_cast<std::size_t>(m.peer)];
     const int nv = ub.n_vars();
-    const int a = m.axis;
-    const mesh::Side s = m.side;
-    detail::for_each_side_cell<D>(ub, a, s, with_corners, [&](const std::array<Index, D>& i, Index g) {
-      std::array<Index, D> src = i;
-      src[a] = s == mesh::Side::low ? un.cells(a) - g : g - 1;
-      const Real* from = un.cell(src);
-      Real* to = ub.cell(i);
-      for (int v = 0; v < nv; ++v) to[v] = from[v];
+    // the transverse sizes agree (validated interface), so both walks have the same extents
+    const detail::SlabWalk<D> to(ub, m.axis, m.side, with_corners, true), from(un, m.axis, m.side, with_corners, false);
+    Real* dst = ub.raw();
+    const Real* src = un.raw();
+    detail::SlabWalk<D>::walk(to, from, [&](Index o, Index q) {
+      for (int v = 0; v < nv; ++v) dst[o + v] = src[q + v];
     });
   }
 

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <utility>
 #include <vector>
 
 #include "hilde/parallel/block_partition.hpp"
@@ -37,7 +38,9 @@ TEST_CASE("partition_blocks balances cells greedily and deterministically", "[pa
 }
 
 TEST_CASE("single-rank HaloExchange fills the ghosts of exchange_halos bitwise", "[parallel][multiblock]") {
-  const auto mb = testing::ellipse_blocks(24, 12, {4, 2});
+  // 25 x 13 cells: blocks of 7 or 6 cells, so neighbours differ in size (and strides) along the interface
+  const auto cells = GENERATE(std::pair<Index, Index>{24, 12}, std::pair<Index, Index>{25, 13});
+  const auto mb = testing::ellipse_blocks(cells.first, cells.second, {4, 2});
   std::vector<solver::BlockField<2>> a, b;
   for (int k = 0; k < mb.size(); ++k) {
     solver::BlockField<2> f(mb.blocks[std::size_t(k)].cells(), 3, 4);
@@ -52,6 +55,34 @@ TEST_CASE("single-rank HaloExchange fills the ghosts of exchange_halos bitwise",
   parallel::SerialCommunicator comm;
   for (bool corners : {false, true}) {
     solver::exchange_halos<2>(a, mb, corners);
+    halo(b, comm, corners);
+    for (std::size_t k = 0; k < a.size(); ++k)
+      CHECK(std::equal(a[k].raw(), a[k].raw() + a[k].size(), b[k].raw()));
+  }
+}
+
+TEST_CASE("single-rank HaloExchange in 3D, blocks of unequal size", "[parallel][multiblock]") {
+  // 13 x 7 x 8 cells of a unit-spaced box, periodic along axis 0, split 3 x 2 x 2 (5/4/4, 4/3, 4/4)
+  mesh::StructuredGrid<3> g({13, 7, 8});
+  for (Index i = 0; i <= 13; ++i)
+    for (Index j = 0; j <= 7; ++j)
+      for (Index k = 0; k <= 8; ++k) g.set_node({i, j, k}, Eigen::Vector3d(Real(i), Real(j), Real(k)));
+  mesh::BlockSides<3> s;
+  s(0, mesh::Side::low) = {mesh::SideKind::interface, 0};
+  s(0, mesh::Side::high) = {mesh::SideKind::interface, 0};
+  const auto mb = mesh::split_block<3>(g, s, {3, 2, 2});
+  std::vector<solver::BlockField<3>> a, b;
+  for (int k = 0; k < mb.size(); ++k) {
+    solver::BlockField<3> f(mb.blocks[std::size_t(k)].cells(), 3, 5);
+    for (std::size_t m = 0; m < f.size(); ++m) f.raw()[m] = 1000.0 * k + 0.001 * static_cast<Real>(m);
+    a.push_back(f);
+    b.push_back(f);
+  }
+  const parallel::BlockPartition part(std::vector<int>(std::size_t(mb.size()), 0), 0, 1);
+  solver::HaloExchange<3> halo(mb, part);
+  parallel::SerialCommunicator comm;
+  for (bool corners : {false, true}) {
+    solver::exchange_halos<3>(a, mb, corners);
     halo(b, comm, corners);
     for (std::size_t k = 0; k < a.size(); ++k)
       CHECK(std::equal(a[k].raw(), a[k].raw() + a[k].size(), b[k].raw()));
