@@ -18,10 +18,11 @@ class Summary;
 namespace hilde::examples {
 
 /// Solver configurations of the vortex study.
-enum class VortexScheme { weno5_lde, weno5_roe, muscl_roe };
-inline constexpr std::array<VortexScheme, 3> all_vortex_schemes{VortexScheme::weno5_lde, VortexScheme::weno5_roe,
-                                                                VortexScheme::muscl_roe};
-/// "weno5_lde", "weno5_roe", "muscl_roe" (used in summary keys and file names).
+/// weno5_lde_tc: WENO5 + LDE with the TransverseCorrected residual form (high order in 2D).
+enum class VortexScheme { weno5_lde, weno5_roe, muscl_roe, weno5_lde_tc };
+inline constexpr std::array<VortexScheme, 4> all_vortex_schemes{VortexScheme::weno5_lde, VortexScheme::weno5_roe,
+                                                                VortexScheme::muscl_roe, VortexScheme::weno5_lde_tc};
+/// "weno5_lde", "weno5_roe", "muscl_roe", "weno5_lde_tc" (used in summary keys and file names).
 [[nodiscard]] std::string vortex_scheme_key(VortexScheme s);
 /// "WENO5+LDE", "WENO5+Roe", "MUSCL(vanLeer)+Roe".
 [[nodiscard]] std::string vortex_scheme_label(VortexScheme s);
@@ -92,7 +93,7 @@ struct VortexStudy {
 /// *extrapolated. Returns NaN when target is above the tail's coarsest error (not resolved).
 [[nodiscard]] Real equivalent_grid(const std::vector<VortexRun>& ref, Real target, bool linf, bool* extrapolated,
                                    Real tail_order = 0);
-/// The study's tables as plain text (the output that docs/validation_vortex.md quotes).
+/// The study's tables as plain text (the output that docs/validation.md, section 3 quotes).
 [[nodiscard]] std::string format_vortex_study(const VortexStudy& study, VortexScheme reference);
 /// Flat summary keys: vortex_<scheme>_n<N>_{l1,linf}_rho, ..._order_{l1,linf}_finest, ratios.
 void add_vortex_summary(io::Summary& summary, const VortexStudy& study, VortexScheme reference);

@@ -27,7 +27,7 @@ std::vector<ex::VortexScheme> parse_schemes(const std::string& list) {
         found = true;
       }
     if (!found)
-      throw std::invalid_argument("option --schemes: unknown scheme '" + item + "' (weno5_lde, weno5_roe, muscl_roe)");
+      throw std::invalid_argument("option --schemes: unknown scheme '" + item + "' (weno5_lde, weno5_roe, muscl_roe, weno5_lde_tc)");
   }
   return out;
 }
@@ -37,7 +37,7 @@ int body(int argc, char** argv) {
       argc, argv, {"grids", "csv-dir", "schemes", "cfl", "weno-epsilon", "half-width", "periods", "dt-coefficient"},
       {"cfl-only"},
       "usage: isentropic_vortex [--grids 10,20,40,80,160] [--summary FILE] [--csv-dir DIR]\n"
-      "       [--schemes weno5_lde,weno5_roe,muscl_roe] [--cfl 0.5] [--weno-epsilon 1e-2]\n"
+      "       [--schemes weno5_lde,weno5_roe,muscl_roe,weno5_lde_tc] [--cfl 0.5] [--weno-epsilon 1e-2]\n"
       "       [--half-width 10] [--periods 1] [--dt-coefficient C | --cfl-only]\n"
       "dt = min(CFL step, C h^(5/3)); C defaults to the free-stream CFL step of the coarsest grid\n"
       "divided by its h^(5/3); --cfl-only drops the cap (dt ~ h, RK3 error ~ h^3).");

@@ -25,6 +25,7 @@ std::string vortex_scheme_key(VortexScheme s) {
     case VortexScheme::weno5_lde: return "weno5_lde";
     case VortexScheme::weno5_roe: return "weno5_roe";
     case VortexScheme::muscl_roe: return "muscl_roe";
+    case VortexScheme::weno5_lde_tc: return "weno5_lde_tc";
   }
   return "?";
 }
@@ -34,6 +35,7 @@ std::string vortex_scheme_label(VortexScheme s) {
     case VortexScheme::weno5_lde: return "WENO5+LDE";
     case VortexScheme::weno5_roe: return "WENO5+Roe";
     case VortexScheme::muscl_roe: return "MUSCL(vanLeer)+Roe";
+    case VortexScheme::weno5_lde_tc: return "WENO5+LDE transverse-corrected";
   }
   return "?";
 }
@@ -79,6 +81,7 @@ VortexRun run_vortex(VortexScheme scheme, const VortexConfig& cfg) {
     case VortexScheme::weno5_lde: return detail::run_vortex_weno5_lde(cfg);
     case VortexScheme::weno5_roe: return detail::run_vortex_weno5_roe(cfg);
     case VortexScheme::muscl_roe: return detail::run_vortex_muscl_roe(cfg);
+    case VortexScheme::weno5_lde_tc: return detail::run_vortex_weno5_lde_tc(cfg);
   }
   throw std::invalid_argument("vortex: unknown scheme");
 }

@@ -18,6 +18,7 @@ namespace hilde::examples::detail {
 // One function per solver configuration, each defined in its own TU.
 VortexRun run_vortex_weno5_lde(const VortexConfig& cfg);
 VortexRun run_vortex_weno5_roe(const VortexConfig& cfg);
+VortexRun run_vortex_weno5_lde_tc(const VortexConfig& cfg);
 VortexRun run_vortex_muscl_roe(const VortexConfig& cfg);
 
 template <class Solver>
