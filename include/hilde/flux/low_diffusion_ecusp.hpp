@@ -6,11 +6,13 @@
 // subsonic branch (|M| >= 1: fully upwind); see `upwind_supersonic_energy` for the energy term.
 //
 // Performance (docs/performance.md): the formula is written once, in lde_kernel, for a value type
-// T that is either Real (one face: operator()) or Real2 (two faces in the two lanes of a SIMD
-// register: detail::lde_faces, which the residual loop uses for faces of a common geometry).
-// A single face is latency bound (a chain of about 8 divisions and square roots); two faces per
-// instruction halve the divisions and double the work in flight. Lane j does exactly the
-// operations of the scalar version, so both give bitwise the same fluxes.
+// T: Real (one face: operator(), whose two sides' primitive variables share one SIMD register),
+// Real2 (two faces in the two lanes of a SIMD register) or Twice<Real2> (four faces; what
+// detail::lde_faces, and so the residual loop, uses for faces of a common geometry). One face is
+// latency bound (a chain of about 8 divisions and square roots); several faces per instruction
+// share the divisions and overlap the chains. Every lane does exactly the operations of the
+// scalar formula in the same order, so all give bitwise the same fluxes (no FMA contraction
+// assumed: with -march=native GCC may fuse a*b+c differently in the SIMD and scalar code).
 
 #pragma once
 
@@ -19,6 +21,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #if defined(__GNUC__) && defined(__SSE2__)
 #include <emmintrin.h>
@@ -167,36 +170,64 @@ void set_lane(Twice<T>& x, int i, Real v) {
     set_lane(x.hi, i - h, v);
 }
 
+/// Primitive variables of one side as the flux needs them: IdealGas::to_primitive and
+/// sound_speed written out with the same operations in the same order, for any lane type T.
+template <class T, int D, int S>
+struct LdeSide {
+  T rho, inv, p, c, e;  // c: sound speed times face area (C, eq. 31); e: specific total energy
+  std::array<T, D> u;
+  std::array<T, S> phi;
+};
+template <class T, int D, int S>
+LdeSide<T, D, S> lde_side(const std::array<T, D + 2 + S>& q, Real gamma, Real area) {
+  using L = gas::StateLayout<D, S>;
+  LdeSide<T, D, S> w;
+  w.rho = q[L::rho];
+  w.inv = 1.0 / w.rho;
+  T uu = T{};  // |u|^2, summed in the order of Eigen's squaredNorm
+  for (int d = 0; d < D; ++d) {
+    w.u[d] = q[L::mom(d)] * w.inv;
+    uu = d == 0 ? w.u[d] * w.u[d] : uu + w.u[d] * w.u[d];
+  }
+  w.p = (gamma - 1.0) * (q[L::energy] - 0.5 * w.rho * uu);
+  for (int k = 0; k < S; ++k) w.phi[k] = q[L::scalar(k)] * w.inv;
+  w.c = sqrt_of(gamma * w.p / w.rho) * area;
+  w.e = q[L::energy] / w.rho;
+  return w;
+}
+
 /// LDE flux (eq. 27-35) of the conserved states ql, qr (component v in ql[v]) through `face`;
-/// T = Real for one face, Real2 for two faces with the same geometry. The primitive variables
-/// are those of IdealGas::to_primitive and sound_speed, written out with the same operations in
-/// the same order so that they work on T.
+/// T = Real for one face, Real2 / Twice<Real2> for two / four faces with the same geometry.
 template <class T, int D, int S>
 std::array<T, D + 2 + S> lde_kernel(bool upwind_supersonic_energy, const std::array<T, D + 2 + S>& ql,
                                     const std::array<T, D + 2 + S>& qr, const FaceGeometry<D>& face, Real gamma) {
   using L = gas::StateLayout<D, S>;
-  struct Side {
-    T rho, inv, p, c, e;  // c: sound speed times face area (C, eq. 31); e: specific total energy
-    std::array<T, D> u;
-    std::array<T, S> phi;
-  };
   const Real area = face.area();
-  auto side = [&](const std::array<T, D + 2 + S>& q) {
-    Side w;
-    w.rho = q[L::rho];
-    w.inv = 1.0 / w.rho;
-    T uu = T{};  // |u|^2, summed in the order of Eigen's squaredNorm
-    for (int d = 0; d < D; ++d) {
-      w.u[d] = q[L::mom(d)] * w.inv;
-      uu = d == 0 ? w.u[d] * w.u[d] : uu + w.u[d] * w.u[d];
-    }
-    w.p = (gamma - 1.0) * (q[L::energy] - 0.5 * w.rho * uu);
-    for (int k = 0; k < S; ++k) w.phi[k] = q[L::scalar(k)] * w.inv;
-    w.c = sqrt_of(gamma * w.p / w.rho) * area;
-    w.e = q[L::energy] / w.rho;
-    return w;
-  };
-  const Side wl = side(ql), wr = side(qr);
+  LdeSide<T, D, S> wl, wr;
+#if defined(HILDE_LDE_SIMD)
+  if constexpr (std::is_same_v<T, Real>) {
+    // One face: the left and right primitive variables in the two lanes of a Real2 (half the
+    // divisions and square roots of two scalar evaluations, same operations per side).
+    std::array<Real2, D + 2 + S> q2;
+    for (int v = 0; v < D + 2 + S; ++v) q2[v] = Real2{ql[v], qr[v]};
+    const auto w2 = lde_side<Real2, D, S>(q2, gamma, area);
+    auto lane = [&](LdeSide<Real, D, S>& w, int j) {
+      w.rho = w2.rho[j];
+      w.inv = w2.inv[j];
+      w.p = w2.p[j];
+      w.c = w2.c[j];
+      w.e = w2.e[j];
+      for (int d = 0; d < D; ++d) w.u[d] = w2.u[d][j];
+      for (int k = 0; k < S; ++k) w.phi[k] = w2.phi[k][j];
+    };
+    lane(wl, 0);
+    lane(wr, 1);
+  } else
+#endif
+  {
+    wl = lde_side<T, D, S>(ql, gamma, area);
+    wr = lde_side<T, D, S>(qr, gamma, area);
+  }
   const T cl = wl.c, cr = wr.c;
   const T ch = 0.5 * (cl + cr);  // C_1/2
   T ubar_l = face.normal[0] * wl.u[0], ubar_r = face.normal[0] * wr.u[0];  // eq. 29
