@@ -40,7 +40,7 @@ struct SteadyAirfoilConfig {
   // flow (non-dimensional: rho = 1, |u| = 1, p = 1 / (gamma M^2))
   Real mach = 0.768, alpha_deg = -0.2, gamma = 1.4;
   // scheme
-  AirfoilScheme scheme = AirfoilScheme::weno5_lde;
+  AirfoilScheme scheme = AirfoilScheme::muscl_roe;
   Real weno_epsilon = 1e-2;
   // solver
   Real cfl = 1.0;

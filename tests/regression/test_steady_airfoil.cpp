@@ -95,7 +95,10 @@ io::CaseError case_error(const std::string& name, const std::string& text) {
 TEST_CASE("steady_airfoil: coarse NLR 7301 at M = 0.5, alpha = 2 deg through the facade", "[regression][airfoil]") {
   const std::string out = (scratch() / "coarse_out").string();
   std::filesystem::remove_all(out);
-  const auto cfg = ex::load_steady_airfoil_case(write_case("coarse.toml", coarse_case(out, "")));
+  // the paper's scheme, explicitly (the driver's default is MUSCL + Roe until WENO5 survives the
+  // full NLR 7301 case, docs/validation.md section 4); on this coarse M = 0.5 case WENO5 runs fine
+  const auto cfg = ex::load_steady_airfoil_case(
+      write_case("coarse.toml", coarse_case(out, "reconstruction = \"weno5\"\nflux = \"lde\"\n")));
   REQUIRE(cfg.scheme == ex::AirfoilScheme::weno5_lde);
   int reports = 0;
   ex::AirfoilHooks hooks;

@@ -71,7 +71,7 @@ SteadyAirfoilConfig read_steady_airfoil_case(io::CaseFile& cf) {
   c.nj = cf.integer("grid.nj", io::IntRange::closed(9, 20001), 97,
                     std::string("nodes from the wall to the far field") + generated + " [-]");
   c.y_plus = cf.real("grid.y_plus", io::Range{.low = 1e-3, .high = 1e3}, 10.0,
-                     std::string("target y+ of the first node off the wall (sets the first spacing; 10, not the RANS grid's 1: see docs/validation_steady_euler.md)") + generated +
+                     std::string("target y+ of the first node off the wall (sets the first spacing; 10, not the RANS grid's 1: see docs/validation.md, section 4)") + generated +
                          " [-]");
   c.reynolds = cf.real("grid.reynolds", io::Range{.low = 1e3, .high = 1e10, .open_low = true}, 1.727e6,
                        std::string("chord Reynolds number of the y+ estimate") + generated + " [-]");
@@ -96,11 +96,11 @@ SteadyAirfoilConfig read_steady_airfoil_case(io::CaseFile& cf) {
   c.alpha_deg = cf.real("flow.alpha_deg", io::Range::closed(-30, 30), -0.2, "angle of attack, nose-up [deg]");
   c.gamma = cf.real("flow.gamma", io::Range{.low = 1, .high = 2, .open_low = true}, 1.4, "ratio of specific heats [-]");
   // [scheme]
-  const std::string recon = cf.string_choice("scheme.reconstruction", {"weno5", "muscl"}, "weno5",
+  const std::string recon = cf.string_choice("scheme.reconstruction", {"weno5", "muscl"}, "muscl",
                                              "reconstruction: WENO5 (Jiang-Shu weights) or MUSCL with the van Leer "
                                              "limiter [-]");
   const std::string flux =
-      cf.string_choice("scheme.flux", {"lde", "roe"}, "lde",
+      cf.string_choice("scheme.flux", {"lde", "roe"}, "roe",
                        "inviscid flux: low-diffusion E-CUSP or Roe with Harten's entropy fix; muscl needs roe [-]");
   if (recon == "muscl" && flux != "roe")
     cf.fail("scheme.flux", "MUSCL is built with the Roe flux only (scheme.flux = \"roe\")");

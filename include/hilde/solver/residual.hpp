@@ -147,6 +147,25 @@ struct LineStates<reconstruction::Weno5, State> {
 };
 }  // namespace detail
 
+namespace detail {
+/// Positivity fallback: a reconstructed face state with non-positive (or non-finite) density or
+/// pressure is replaced by the average of the cell on its side (first order at that face only).
+/// High-order reconstruction of conservative variables can undershoot next to strong jumps on
+/// stretched, skewed cells (the blunt trailing-edge base of the NLR 7301 O-grid at y+ = 1).
+template <class G>
+bool positive_state(const typename G::Conserved& q, const G& gas) {
+  if (!(q[0] > 0) || !q.allFinite()) return false;
+  return gas.pressure(q) > 0;
+}
+template <class G>
+void limit_to_positive(typename G::Conserved& ql, typename G::Conserved& qr, const Real* cell_left,
+                       const Real* cell_right, const G& gas) {
+  using Conserved = typename G::Conserved;
+  if (!positive_state(ql, gas)) ql = Eigen::Map<const Conserved>(cell_left);
+  if (!positive_state(qr, gas)) qr = Eigen::Map<const Conserved>(cell_right);
+}
+}  // namespace detail
+
 /// Adds the inviscid residual of `u` (ghosts filled) to `rhs`.
 /// \param geometry provides face(d, i) -> flux::FaceGeometry<D> (face at the low side of interior
 ///        cell i along d) and volume(i).
@@ -207,11 +226,14 @@ void add_inviscid_residual(const BlockField<D>& u, BlockField<D>& rhs, const Geo
       } else {
         std::array<Index, D> fi = i;
         Conserved ql, qr;
+        // curvilinear blocks: with the positivity fallback of detail::limit_to_positive
         reconstruct_states(recon, base - k * sd, sd, ql, qr);
+        detail::limit_to_positive(ql, qr, base - sd, base, gas);
         Conserved f_low = flux(ql, qr, geometry.face(d, fi), gas);
         for (Index c = 0; c < n; ++c) {
           fi[d] = c + 1;
           reconstruct_states(recon, base + (c + 1 - k) * sd, sd, ql, qr);
+          detail::limit_to_positive(ql, qr, base + c * sd, base + (c + 1) * sd, gas);
           const Conserved f_high = flux(ql, qr, geometry.face(d, fi), gas);
           fi[d] = c;
           const Real inv_v = 1.0 / geometry.volume(fi);
