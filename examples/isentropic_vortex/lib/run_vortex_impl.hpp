@@ -9,6 +9,8 @@
 #include <limits>
 
 #include "hilde/gas/ideal_gas.hpp"
+#include "hilde/io/state_csv.hpp"
+#include "hilde/solver/errors.hpp"
 #include "hilde/mesh/cartesian_grid.hpp"
 #include "hilde/solver/cartesian_solver.hpp"
 #include "isentropic_vortex/isentropic_vortex.hpp"
@@ -59,7 +61,15 @@ VortexRun run_vortex_with(VortexScheme scheme, const VortexConfig& cfg, typename
     for (Index j = 0; j < cfg.n; ++j) exact[static_cast<std::size_t>(i * cfg.n + j)] = s.cell({i, j})[G::layout::rho];
 
   const auto start = std::chrono::steady_clock::now();
-  run.steps = s.advance_to(run.t_end, run.max_dt);
+  try {
+    run.steps = s.advance_to(run.t_end, run.max_dt);
+  } catch (const solver::NonPhysicalState& e) {
+    // keep the last good state (the solver has restored it) and say where it went
+    const std::string path = "isentropic_vortex_last_good_state.csv";
+    io::write_state_csv<2>(path, grid, s.fields(), s.gas(), s.time());
+    throw solver::NonPhysicalState(std::string(e.what()) + "; last good state written to " + path, e.cell(), e.time(),
+                                   e.last_good_time(), e.density(), e.pressure());
+  }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   Real sum = 0, worst = 0;

@@ -8,6 +8,8 @@
 
 #include "hilde/core/assert.hpp"
 #include "hilde/gas/ideal_gas.hpp"
+#include "hilde/io/state_csv.hpp"
+#include "hilde/solver/errors.hpp"
 #include "hilde/mesh/cartesian_grid.hpp"
 #include "hilde/solver/boundary.hpp"
 #include "hilde/solver/cartesian_solver.hpp"
@@ -40,7 +42,15 @@ Run simulate_with(const Problem& problem, long n_cells, double cfl, Recon recon 
       },
       4);
   Run run;
-  run.steps = static_cast<long>(s.advance_to(problem.t_end));
+  try {
+    run.steps = static_cast<long>(s.advance_to(problem.t_end));
+  } catch (const solver::NonPhysicalState& e) {
+    // keep the last good state (the solver has restored it) and say where it went
+    const std::string path = "shock_tube_last_good_state.csv";
+    io::write_state_csv<1>(path, grid, s.fields(), gas, s.time());
+    throw solver::NonPhysicalState(std::string(e.what()) + "; last good state written to " + path, e.cell(), e.time(),
+                                   e.last_good_time(), e.density(), e.pressure());
+  }
   run.t_end = s.time();
   const auto n = static_cast<std::size_t>(n_cells);
   auto& pr = run.profile;
