@@ -165,14 +165,7 @@ void say(const AirfoilHooks& hooks, const std::string& s) {
   if (hooks.message) hooks.message(s);
 }
 
-mesh::BlockSides<2> ogrid_sides() {
-  mesh::BlockSides<2> s;
-  s(0, mesh::Side::low) = {mesh::SideKind::interface, 0};
-  s(0, mesh::Side::high) = {mesh::SideKind::interface, 0};
-  s(1, mesh::Side::low) = {mesh::SideKind::slip_wall, -1};
-  s(1, mesh::Side::high) = {mesh::SideKind::far_field, -1};
-  return s;
-}
+mesh::BlockSides<2> ogrid_sides() { return mesh::o_grid_sides(mesh::SideKind::slip_wall); }
 
 detail::AirfoilProblem make_problem(const SteadyAirfoilConfig& cfg, const AirfoilHooks& hooks) {
   detail::AirfoilProblem pb;

@@ -51,6 +51,17 @@ struct BlockSides {
   [[nodiscard]] const SideSpec& operator()(int axis, Side s) const { return sides[axis][static_cast<int>(s)]; }
 };
 
+/// Sides of one 2D O-grid block: axis 0 runs around the body and closes on itself (a periodic
+/// seam, the O-cut), the wall at the low end of axis 1, the far field at its high end.
+[[nodiscard]] inline BlockSides<2> o_grid_sides(SideKind wall = SideKind::slip_wall) {
+  BlockSides<2> s;
+  s(0, Side::low) = {SideKind::interface, 0};
+  s(0, Side::high) = {SideKind::interface, 0};
+  s(1, Side::low) = {wall, -1};
+  s(1, Side::high) = {SideKind::far_field, -1};
+  return s;
+}
+
 /// Blocks with their sides, plus where each block sits in the split of the original block.
 template <int D>
 struct MultiBlockGrid {

@@ -13,8 +13,10 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
+#include "hilde/core/index_loops.hpp"
 #include "hilde/core/types.hpp"
 #include "hilde/flux/face_geometry.hpp"
 #include "hilde/mesh/structured_grid.hpp"
@@ -90,15 +92,7 @@ class CurvilinearGeometry {
  private:
   template <class F>
   static void for_each(const std::array<Index, D>& n, F&& f) {
-    CellIndex i{};
-    if constexpr (D == 2) {
-      for (i[0] = 0; i[0] < n[0]; ++i[0])
-        for (i[1] = 0; i[1] < n[1]; ++i[1]) f(i);
-    } else {
-      for (i[0] = 0; i[0] < n[0]; ++i[0])
-        for (i[1] = 0; i[1] < n[1]; ++i[1])
-          for (i[2] = 0; i[2] < n[2]; ++i[2]) f(i);
-    }
+    for_each_index_in_box<D>(n, std::forward<F>(f));
   }
   static std::size_t flat(const std::array<Index, D>& n, const CellIndex& i) {
     Index o = 0;

@@ -34,14 +34,7 @@ mesh::StructuredGrid<2> annulus(Index ni, Index nj) {
   return g;
 }
 
-mesh::BlockSides<2> annulus_sides() {
-  mesh::BlockSides<2> s;
-  s(0, mesh::Side::low) = {mesh::SideKind::interface, 0};
-  s(0, mesh::Side::high) = {mesh::SideKind::interface, 0};
-  s(1, mesh::Side::low) = {mesh::SideKind::slip_wall, -1};
-  s(1, mesh::Side::high) = {mesh::SideKind::far_field, -1};
-  return s;
-}
+mesh::BlockSides<2> annulus_sides() { return mesh::o_grid_sides(mesh::SideKind::slip_wall); }
 
 G2::Primitive free_stream() {
   G2::Primitive w;
