@@ -1,12 +1,5 @@
 // The steady_airfoil facade: case reading, grid (generated or Plot3D), dispatch to the solver
 // configuration, output files and summary. Non-generic (STYLE.md section 8.8).
-//
-// g++ 12 -O2 reports a false -Wrestrict in std::string's operator+ (char_traits.h) inlined from
-// io::CaseFile::finish() (GCC bug 105329). The warning is located in the libstdc++ header, so it
-// can only be silenced before that header is first included: for this whole TU.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wrestrict"
-#endif
 #include "steady_airfoil/steady_airfoil.hpp"
 
 #include <fmt/format.h>

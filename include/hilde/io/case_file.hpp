@@ -308,7 +308,15 @@ class CaseFile {
     }
     std::string detail = std::to_string(unknown.size()) + " unknown keys (" + why + "):";
     for (const Unknown& u : unknown) {
-      detail += "\n  " + m_name + (u.line > 0 ? ":" + std::to_string(u.line) : std::string()) + ": " + u.key;
+      // appends only: g++ 12 warns falsely (-Wrestrict, GCC bug 105329) on literal + std::string&&
+      detail += "\n  ";
+      detail += m_name;
+      if (u.line > 0) {
+        detail += ':';
+        detail += std::to_string(u.line);
+      }
+      detail += ": ";
+      detail += u.key;
       const std::string near = suggestion(u.key);
       if (!near.empty()) detail += " (did you mean '" + near + "'?)";
     }
