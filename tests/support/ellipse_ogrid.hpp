@@ -32,11 +32,7 @@ inline mesh::StructuredGrid<2> ellipse_ogrid(Index ni, Index nj) {
 /// The O-grid split into parts[0] x parts[1] blocks: seam along axis 0, slip wall at j = 0, far
 /// field at j = nj.
 inline mesh::MultiBlockGrid<2> ellipse_blocks(Index ni, Index nj, std::array<int, 2> parts) {
-  mesh::BlockSides<2> s;
-  s(0, mesh::Side::low) = {mesh::SideKind::interface, 0};
-  s(0, mesh::Side::high) = {mesh::SideKind::interface, 0};
-  s(1, mesh::Side::low) = {mesh::SideKind::slip_wall, -1};
-  s(1, mesh::Side::high) = {mesh::SideKind::far_field, -1};
+  const mesh::BlockSides<2> s = mesh::o_grid_sides(mesh::SideKind::slip_wall);
   return mesh::split_block<2>(ellipse_ogrid(ni, nj), s, parts);
 }
 
