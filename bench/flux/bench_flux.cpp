@@ -22,6 +22,7 @@
 #include "hilde/gas/ideal_gas.hpp"
 #include "hilde/reconstruction/weno5.hpp"
 #include "hilde/solver/residual.hpp"
+#include "support/bench_support.hpp"
 
 namespace {
 
@@ -32,12 +33,7 @@ using Conserved = G::Conserved;
 constexpr int nv = G::n_vars;
 constexpr Index n_faces = 4096;
 
-/// Time per item as a user counter, shown in seconds ("25.1n" = 25.1 ns per item); based on CPU
-/// time, like items_per_second.
-benchmark::Counter per_item(hilde::Index n) {
-  return benchmark::Counter(static_cast<double>(n),
-                            benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-}
+using hilde::bench::per_item;
 
 hilde::flux::FaceGeometry<2> cartesian_face() {
   hilde::flux::FaceGeometry<2> f;
@@ -102,23 +98,6 @@ void BM_InviscidFluxBlock(benchmark::State& state) {
 BENCHMARK_TEMPLATE(BM_InviscidFluxBlock, hilde::flux::LowDiffusionECusp);
 BENCHMARK_TEMPLATE(BM_InviscidFluxBlock, hilde::flux::Roe);
 
-/// Cell averages of one grid line (n_faces + 5 cells, interleaved): a smooth subsonic profile
-/// with deterministic noise.
-std::vector<Real> line_states(const G& gas) {
-  std::mt19937_64 rng(2024);
-  std::uniform_real_distribution<Real> noise(-0.05, 0.05);
-  std::vector<Real> s;
-  for (Index i = 0; i < n_faces + 5; ++i) {
-    const Real x = 2 * M_PI * static_cast<Real>(i) / 64.0;
-    G::Primitive w;
-    w.rho = 1 + 0.3 * std::sin(x) + noise(rng);
-    w.u << 0.4 * std::cos(x) + noise(rng), 0.2 + noise(rng);
-    w.p = 1 + 0.2 * std::sin(x + 1) + noise(rng);
-    const Conserved q = gas.to_conserved(w);
-    for (int v = 0; v < nv; ++v) s.push_back(q[v]);
-  }
-  return s;
-}
 
 template <class F>
 void BM_Weno5Flux(benchmark::State& state) {
@@ -126,7 +105,7 @@ void BM_Weno5Flux(benchmark::State& state) {
   const F flux{};
   const hilde::reconstruction::Weno5 weno;
   const auto face = cartesian_face();
-  const auto s = line_states(gas);
+  const auto s = hilde::bench::line_states(n_faces + 5, gas);
   std::vector<Conserved> out(n_faces);
   for (auto _ : state) {
     Conserved ql, qr;
@@ -149,7 +128,7 @@ void BM_Weno5FluxBlock(benchmark::State& state) {
   const F flux{};
   const hilde::reconstruction::Weno5 weno;
   const auto face = cartesian_face();
-  const auto s = line_states(gas);
+  const auto s = hilde::bench::line_states(n_faces + 5, gas);
   constexpr int B = hilde::solver::detail::face_block;
   std::vector<Conserved> out(n_faces);
   for (auto _ : state) {

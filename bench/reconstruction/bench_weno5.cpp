@@ -17,6 +17,7 @@
 #include "hilde/gas/ideal_gas.hpp"
 #include "hilde/reconstruction/weno5.hpp"
 #include "hilde/solver/residual.hpp"
+#include "support/bench_support.hpp"
 
 namespace {
 
@@ -26,33 +27,11 @@ using G = hilde::gas::IdealGas<2>;
 constexpr int nv = G::n_vars;
 constexpr Index n_faces = 1024;  // faces of one line; 1030 states = 32 KiB, stays in L1/L2
 
-/// Time per item as a user counter, shown in seconds ("25.1n" = 25.1 ns per item); based on CPU
-/// time, like items_per_second.
-benchmark::Counter per_item(hilde::Index n) {
-  return benchmark::Counter(static_cast<double>(n),
-                            benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-}
+using hilde::bench::per_item;
 
-/// n_faces + 5 interleaved states (rho, rho u, rho v, rho E) along a line.
-std::vector<Real> line_states() {
-  std::mt19937_64 rng(2024);
-  std::uniform_real_distribution<Real> noise(-0.05, 0.05);
-  const G gas;
-  std::vector<Real> s;
-  for (Index i = 0; i < n_faces + 5; ++i) {
-    const Real x = 2 * M_PI * static_cast<Real>(i) / 64.0;
-    G::Primitive w;
-    w.rho = 1 + 0.3 * std::sin(x) + noise(rng);
-    w.u << 0.4 * std::cos(x) + noise(rng), 0.2 + noise(rng);
-    w.p = 1 + 0.2 * std::sin(x + 1) + noise(rng);
-    const G::Conserved q = gas.to_conserved(w);
-    for (int v = 0; v < nv; ++v) s.push_back(q[v]);
-  }
-  return s;
-}
 
 void BM_Weno5_PerVariable(benchmark::State& state) {
-  const auto s = line_states();
+  const auto s = hilde::bench::line_states(n_faces + 5);
   const hilde::reconstruction::Weno5 weno;
   std::vector<Real> out(static_cast<std::size_t>(2 * nv * n_faces));
   for (auto _ : state) {
@@ -75,7 +54,7 @@ void BM_Weno5_PerVariable(benchmark::State& state) {
 BENCHMARK(BM_Weno5_PerVariable);
 
 void BM_Weno5_AllVariables(benchmark::State& state) {
-  const auto s = line_states();
+  const auto s = hilde::bench::line_states(n_faces + 5);
   const hilde::reconstruction::Weno5 weno;
   std::vector<G::Conserved> left(static_cast<std::size_t>(n_faces)), right(static_cast<std::size_t>(n_faces));
   for (auto _ : state) {
@@ -92,7 +71,7 @@ void BM_Weno5_AllVariables(benchmark::State& state) {
 BENCHMARK(BM_Weno5_AllVariables);
 
 void BM_Weno5_Line(benchmark::State& state) {
-  const auto s = line_states();
+  const auto s = hilde::bench::line_states(n_faces + 5);
   const hilde::reconstruction::Weno5 weno;
   constexpr int B = hilde::solver::detail::face_block;
   std::vector<G::Conserved> left(static_cast<std::size_t>(n_faces)), right(static_cast<std::size_t>(n_faces));

@@ -13,10 +13,8 @@
 #include "hilde/reconstruction/weno5.hpp"
 #include "hilde/solver/multiblock_solver.hpp"
 #include "support/ellipse_ogrid.hpp"
+#include "support/bench_support.hpp"
 
-#if defined(HILDE_USE_OPENMP) && defined(_OPENMP)
-#include <omp.h>
-#endif
 
 namespace {
 
@@ -24,23 +22,11 @@ using hilde::Index;
 constexpr Index ni = 192, nj = 96;
 using Solver = hilde::solver::MultiBlockSolver<2, hilde::reconstruction::Weno5, hilde::flux::LowDiffusionECusp>;
 
-/// Time per item as a user counter, shown in seconds ("25.1n" = 25.1 ns per item), from the
-/// iteration time (real time here, as the benchmarks use UseRealTime).
-benchmark::Counter per_item(Index n) {
-  return benchmark::Counter(static_cast<double>(n),
-                            benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-}
+using hilde::bench::per_item;
 
 template <int PI, int PJ>
 void BM_MultiBlockResidual(benchmark::State& state) {
-#if defined(HILDE_USE_OPENMP) && defined(_OPENMP)
-  omp_set_num_threads(static_cast<int>(state.range(0)));
-#else
-  if (state.range(0) != 1) {
-    state.SkipWithError("built without OpenMP: only 1 thread");
-    return;
-  }
-#endif
+  if (!hilde::bench::set_threads(state)) return;
   Solver solver(hilde::testing::ellipse_blocks(ni, nj, {PI, PJ}), hilde::testing::ellipse_free_stream(0.02));
   for (int it = 0; it < 20; ++it) (void)solver.pseudo_step();
   Solver::State u = solver.state(), k;

@@ -16,10 +16,8 @@
 #include "hilde/reconstruction/muscl.hpp"
 #include "hilde/reconstruction/weno5.hpp"
 #include "hilde/solver/cartesian_solver.hpp"
+#include "support/bench_support.hpp"
 
-#if defined(HILDE_USE_OPENMP) && defined(_OPENMP)
-#include <omp.h>
-#endif
 
 namespace {
 
@@ -27,23 +25,11 @@ using hilde::Index;
 using hilde::Real;
 constexpr Index n = 512;
 
-/// Time per item as a user counter, shown in seconds ("25.1n" = 25.1 ns per item); based on CPU
-/// time, like items_per_second.
-benchmark::Counter per_item(hilde::Index n) {
-  return benchmark::Counter(static_cast<double>(n),
-                            benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-}
+using hilde::bench::per_item;
 
 template <class R, class F>
 void BM_Residual2D(benchmark::State& state) {
-#if defined(HILDE_USE_OPENMP) && defined(_OPENMP)
-  omp_set_num_threads(static_cast<int>(state.range(0)));
-#else
-  if (state.range(0) != 1) {
-    state.SkipWithError("built without OpenMP: only 1 thread");
-    return;
-  }
-#endif
+  if (!hilde::bench::set_threads(state)) return;
   using Solver = hilde::solver::CartesianSolver<2, R, F>;
   const hilde::mesh::CartesianGrid<2> grid({0.0, 0.0}, {1.0, 1.0}, {n, n});
   const std::array<hilde::solver::BoundaryPair, 2> periodic{};
