@@ -19,6 +19,7 @@
 #include "hilde/core/index_loops.hpp"
 #include "hilde/core/types.hpp"
 #include "hilde/flux/face_geometry.hpp"
+#include "hilde/mesh/rigid_motion.hpp"
 #include "hilde/mesh/structured_grid.hpp"
 
 namespace hilde::mesh {
@@ -31,6 +32,9 @@ class FoldedGrid : public std::runtime_error {
 
 /// Face vectors and volumes of one structured block, in the geometry interface the residual loop
 /// uses (face(d, i): face at the low side of interior cell i along d, faces 0..n_d; volume(i)).
+/// move() places the block rigidly (mesh/rigid_motion.hpp) relative to the grid it was built
+/// from: face vectors and centroids follow, the faces get their grid speed l_t and velocity,
+/// volumes stay.
 template <int D>
 class CurvilinearGeometry {
  public:
@@ -46,7 +50,11 @@ class CurvilinearGeometry {
       Index count = 1;
       for (int a = 0; a < D; ++a) count *= fn[a];
       m_faces[d].resize(static_cast<std::size_t>(count));
-      for_each(fn, [&](const CellIndex& f) { m_faces[d][flat(fn, f)].normal = face_vector(g, d, f); });
+      m_face_centre[d].resize(m_faces[d].size());
+      for_each(fn, [&](const CellIndex& f) {
+        m_faces[d][flat(fn, f)].normal = face_vector(g, d, f);
+        m_face_centre[d][flat(fn, f)] = face_centre(g, d, f);
+      });
     }
     m_volume.resize(static_cast<std::size_t>(g.total_cells()));
     m_centroid.resize(m_volume.size());
@@ -69,6 +77,42 @@ class CurvilinearGeometry {
   }
   [[nodiscard]] flux::FaceGeometry<D>& face(int d, const CellIndex& f) { return m_faces[d][flat(m_face_shape[d], f)]; }
   [[nodiscard]] Real volume(const CellIndex& c) const { return m_volume[flat(m_n, c)]; }
+  /// Centre of face f along d (the mean of its nodes) in the current position.
+  [[nodiscard]] const Vector& face_centre(int d, const CellIndex& f) const {
+    return m_face_centre[d][flat(m_face_shape[d], f)];
+  }
+  /// Grid velocity at the centre of face f along d (zero for a block never moved).
+  [[nodiscard]] Vector face_velocity(int d, const CellIndex& f) const {
+    return m_face_velocity[d].empty() ? Vector::Zero() : m_face_velocity[d][flat(m_face_shape[d], f)];
+  }
+  /// True once move() was called.
+  [[nodiscard]] bool moving() const { return !m_reference.normal[0].empty(); }
+
+  /// Places the block by the rigid motion m of the grid it was built from (not relative to the
+  /// last position, so repeated moves do not accumulate round-off): face vectors R l_ref, face
+  /// centres and centroids moved, face velocity x_t = m.velocity_at(face centre) and grid speed
+  /// l_t = -x_t . l. Volumes do not change.
+  void move(const RigidMotion<D>& m) {
+    if (!moving()) {
+      for (int d = 0; d < D; ++d) {
+        m_reference.normal[d].resize(m_faces[d].size());
+        for (std::size_t k = 0; k < m_faces[d].size(); ++k) m_reference.normal[d][k] = m_faces[d][k].normal;
+        m_reference.face_centre[d] = m_face_centre[d];
+        m_face_velocity[d].resize(m_faces[d].size());
+      }
+      m_reference.centroid = m_centroid;
+    }
+    for (int d = 0; d < D; ++d)
+      for (std::size_t k = 0; k < m_faces[d].size(); ++k) {
+        const Vector x = m.position(m_reference.face_centre[d][k]);
+        const Vector n = m.direction(m_reference.normal[d][k]);
+        const Vector v = m.velocity_at(x);
+        m_face_centre[d][k] = x;
+        m_face_velocity[d][k] = v;
+        m_faces[d][k] = flux::FaceGeometry<D>::moving(n, v);
+      }
+    for (std::size_t k = 0; k < m_centroid.size(); ++k) m_centroid[k] = m.position(m_reference.centroid[k]);
+  }
   [[nodiscard]] const Vector& centroid(const CellIndex& c) const { return m_centroid[flat(m_n, c)]; }
   [[nodiscard]] const std::array<Index, D>& cells() const { return m_n; }
 
@@ -118,6 +162,18 @@ class CurvilinearGeometry {
     }
   }
 
+  static Vector face_centre(const StructuredGrid<D>& g, int d, const CellIndex& f) {
+    Vector s = Vector::Zero();
+    for (int m = 0; m < (1 << (D - 1)); ++m) {
+      CellIndex n = f;
+      int bit = 0;
+      for (int a = 0; a < D; ++a)
+        if (a != d) n[a] += (m >> bit++) & 1;
+      s += g.node(n);
+    }
+    return s / static_cast<Real>(1 << (D - 1));
+  }
+
   static Vector cell_centroid(const StructuredGrid<D>& g, const CellIndex& c) {
     Vector s = Vector::Zero();
     for (int m = 0; m < (1 << D); ++m) {
@@ -154,8 +210,14 @@ class CurvilinearGeometry {
   std::array<Index, D> m_n;
   std::array<std::array<Index, D>, D> m_face_shape{};
   std::array<std::vector<flux::FaceGeometry<D>>, D> m_faces;
+  std::array<std::vector<Vector>, D> m_face_centre;
+  std::array<std::vector<Vector>, D> m_face_velocity;  ///< empty until the first move
   std::vector<Real> m_volume;
   std::vector<Vector> m_centroid;
+  struct Reference {  ///< the position the block was built in (kept from the first move on)
+    std::array<std::vector<Vector>, D> normal, face_centre;
+    std::vector<Vector> centroid;
+  } m_reference;
 };
 
 }  // namespace hilde::mesh

@@ -40,8 +40,10 @@ boundary::BoundaryFace<D> boundary_face(const Geometry& geometry, int a, mesh::S
   const auto& face = geometry.face(a, first);
   boundary::BoundaryFace<D> bf;
   bf.outward_normal = (low ? -1.0 : 1.0) * face.normal / face.area();
-  // a face moving with velocity x_t has lt = -x_t . l: its normal velocity
-  bf.velocity = -face.lt / face.area() * (face.normal / face.area());
+  if constexpr (requires { geometry.face_velocity(a, first); })
+    bf.velocity = geometry.face_velocity(a, first);  // the whole wall velocity (tangential part too)
+  else  // a face moving with velocity x_t has lt = -x_t . l: its normal velocity
+    bf.velocity = -face.lt / face.area() * (face.normal / face.area());
   return bf;
 }
 
@@ -97,16 +99,11 @@ void apply_boundaries(BlockField<D>& u, const Geometry& geometry, const mesh::Bl
       if (sp.is_interface()) continue;
       auto run = [&](const auto& kernel) {
         detail::for_each_side_cell<D>(u, a, s, false, [&](const std::array<Index, D>& i, Index m) {
-          std::array<Index, D> mirror = i, first = i, fi = i;
+          std::array<Index, D> mirror = i, first = i;
           const bool low = s == mesh::Side::low;
           mirror[a] = low ? m - 1 : u.cells(a) - m;
           first[a] = low ? 0 : u.cells(a) - 1;
-          fi[a] = low ? 0 : u.cells(a);
-          const auto& face = geometry.face(a, fi);
-          boundary::BoundaryFace<D> bf;
-          bf.outward_normal = (low ? -1.0 : 1.0) * face.normal / face.area();
-          // a face moving with velocity x_t has lt = -x_t . l: its normal velocity
-          bf.velocity = -face.lt / face.area() * (face.normal / face.area());
+          const boundary::BoundaryFace<D> bf = detail::boundary_face<D>(geometry, a, s, first);
           const Conserved qm = Eigen::Map<const Conserved>(u.cell(mirror));
           const Conserved qf = Eigen::Map<const Conserved>(u.cell(first));
           Eigen::Map<Conserved>(u.cell(i)) = kernel.ghost(qm, qf, bf, gas);

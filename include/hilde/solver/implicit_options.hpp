@@ -100,6 +100,13 @@ struct DualTimeReport {
   Index inner = 0;         ///< inner iterations run
   bool converged = false;  ///< false: the cap was hit before the criterion held
   Real first_l2 = 0, last_l2 = 0, last_max = 0;
+  /// Records the norms of one more inner iteration.
+  void add(const ResidualNorms& r) {
+    if (inner == 0) first_l2 = r.l2;
+    last_l2 = r.l2;
+    last_max = r.max;
+    ++inner;
+  }
 };
 
 }  // namespace hilde::solver

@@ -27,6 +27,7 @@
 #include "hilde/gas/ideal_gas.hpp"
 #include "hilde/mesh/block_topology.hpp"
 #include "hilde/mesh/metrics.hpp"
+#include "hilde/mesh/rigid_motion.hpp"
 #include "hilde/parallel/block_partition.hpp"
 #include "hilde/parallel/communicator.hpp"
 #include "hilde/parallel/for_each.hpp"
@@ -317,31 +318,94 @@ class MultiBlockSolver {
   /// eq. 41 (BDF2 in physical time, BDF1 for the first step after start_physical_time or when
   /// dt.bdf2 is off) until the criterion of dt holds or dt.max_inner is reached (then the report
   /// says not converged: the caller warns). The pseudo CFL ramps from io.cfl_start within each
-  /// step. Collective.
+  /// step. Collective. The same as begin_physical_step, inner_iteration until the criterion,
+  /// end_physical_step: a coupled solver (coupling/) calls those itself.
   DualTimeReport dual_time_step(const DualTimeOptions& dto, const ImplicitOptions& io) {
-    dto.validate();
+    begin_physical_step(dto);
     io.validate();
-    if (m_qn.empty()) start_physical_time();
-    m_bdf = dto.bdf2 && !m_qnm1.empty() ? std::array<Real, 3>{1.5, 2.0, 0.5} : std::array<Real, 3>{1.0, 1.0, 0.0};
-    m_physical_dt = dto.dt;
     DualTimeReport rep;
     for (Index m = 0; m < dto.max_inner; ++m) {
-      const ResidualNorms r = implicit_iteration(io, io.cfl_at(m), true);
-      if (m == 0) rep.first_l2 = r.l2;
-      rep.last_l2 = r.l2;
-      rep.last_max = r.max;
-      rep.inner = m + 1;
+      const ResidualNorms r = inner_iteration(io, m);
+      rep.add(r);
       if (m + 1 >= dto.min_inner && dto.satisfied(rep.first_l2, r)) {
         rep.converged = true;
         break;
       }
     }
-    m_qnm1 = std::move(m_qn);
-    m_qn = m_u;
-    m_time += dto.dt;
-    ++m_steps;
+    end_physical_step();
     return rep;
   }
+
+  /// Starts physical step n -> n+1 of size dto.dt (BDF2 when dto.bdf2 and an earlier level
+  /// exists, else BDF1); then inner_iteration() as often as the caller's criterion needs and
+  /// end_physical_step(). Nothing moves in between but the state (and the grid, set_motion).
+  void begin_physical_step(const DualTimeOptions& dto) {
+    dto.validate();
+    if (m_qn.empty()) start_physical_time();
+    m_bdf = dto.bdf2 && !m_qnm1.empty() ? std::array<Real, 3>{1.5, 2.0, 0.5} : std::array<Real, 3>{1.0, 1.0, 0.0};
+    m_physical_dt = dto.dt;
+    m_in_step = true;
+  }
+  /// Inner iteration m (from 0) of the current physical step: one implicit pseudo iteration of
+  /// eq. 41 at the pseudo CFL io.cfl_at(m); returns the norms of its right-hand side before the
+  /// update. Throws NonPhysicalState (state restored). Collective.
+  ResidualNorms inner_iteration(const ImplicitOptions& io, Index m) {
+    require(m_in_step, "MultiBlockSolver::inner_iteration: call begin_physical_step first");
+    return implicit_iteration(io, io.cfl_at(m), true);
+  }
+  /// Ends the current physical step: the state becomes level n+1, the time advances.
+  void end_physical_step() {
+    require(m_in_step, "MultiBlockSolver::end_physical_step: no physical step begun");
+    m_qnm1 = std::move(m_qn);
+    m_qn = m_u;
+    m_time += m_physical_dt;
+    ++m_steps;
+    m_in_step = false;
+  }
+
+  /// Everything the physical-time history depends on, for checkpoints: a solver restored from it
+  /// (same grid, options, motion) continues bit for bit as the one it was taken from.
+  struct TimeLevels {
+    State u, qn, qnm1;  ///< ghosts included (they are refilled before use)
+    Real time = 0;
+    Index steps = 0, iterations = 0;
+  };
+  [[nodiscard]] TimeLevels time_levels() const {
+    require(!m_in_step, "MultiBlockSolver::time_levels: inside a physical step");
+    return TimeLevels{m_u, m_qn, m_qnm1, m_time, m_steps, m_iterations};
+  }
+  void restore(TimeLevels t) {
+    auto same_shape = [&](const State& x, bool may_be_empty) {
+      if (may_be_empty && x.empty()) return true;
+      if (x.size() != m_u.size()) return false;
+      for (std::size_t l = 0; l < x.size(); ++l)
+        if (x[l].size() != m_u[l].size() || x[l].cells() != m_u[l].cells()) return false;
+      return true;
+    };
+    require(same_shape(t.u, false) && same_shape(t.qn, true) && same_shape(t.qnm1, true),
+            "MultiBlockSolver::restore: the time levels do not match this solver's blocks");
+    m_u = std::move(t.u);
+    m_qn = std::move(t.qn);
+    m_qnm1 = std::move(t.qnm1);
+    m_time = t.time;
+    m_steps = t.steps;
+    m_iterations = t.iterations;
+    m_in_step = false;
+  }
+
+  // --- moving grid ------------------------------------------------------------------------------
+  /// Places the whole grid rigidly (mesh/rigid_motion.hpp, relative to the grid the solver was
+  /// built with) and gives its faces the grid speeds of the motion: face vectors, centroids and
+  /// the viscous metrics rotate, volumes and wall distances stay. Call it between iterations; a
+  /// fully coupled run calls it after every structural update (coupling/).
+  void set_motion(const mesh::RigidMotion<D>& m) {
+    m_motion = m;
+    for_each_local_block([&](Index l) {
+      m_geometry[std::size_t(l)].move(m);
+      if constexpr (P::viscous) m_viscous.metrics[std::size_t(l)].rotate(m.rotation);
+    });
+  }
+  [[nodiscard]] const mesh::RigidMotion<D>& motion() const { return m_motion; }
 
   [[nodiscard]] Index iterations() const { return m_iterations; }
   [[nodiscard]] Real min_time_step() const { return m_min_dt; }
@@ -358,7 +422,6 @@ class MultiBlockSolver {
     for (int l = 0; l < local_blocks(); ++l) {
       const int b = m_part.global_id(l);
       const auto& geo = m_geometry[std::size_t(l)];
-      const auto& g = m_grid.blocks[std::size_t(b)];
       for (int a = 0; a < D; ++a)
         for (mesh::Side s : {mesh::Side::low, mesh::Side::high}) {
           if (!is_wall(m_grid.sides[std::size_t(b)](a, s).kind)) continue;
@@ -369,9 +432,7 @@ class MultiBlockSolver {
             c[a] = s == mesh::Side::low ? 0 : geo.cells()[a] - 1;
             f[a] = s == mesh::Side::low ? 0 : geo.cells()[a];
             const auto& face = geo.face(a, f);
-            CellIndex n0 = f, n1 = f;
-            n1[t] += 1;
-            const Vector xm = 0.5 * (g.node(n0) + g.node(n1));
+            const Vector xm = geo.face_centre(a, f);
             const Real sign = s == mesh::Side::low ? 1.0 : -1.0;  // into the fluid
             const Real area = face.area();
             const auto w = m_gas.to_primitive(cell(b, c));
@@ -384,7 +445,7 @@ class MultiBlockSolver {
                 const auto& tr = m_physics.transport;
                 const Real mu = tr.viscosity(tr.temperature(w.rho, w.p));
                 const Real dist = (geo.centroid(c) - xm).dot(nh);
-                const Vector uw = -face.lt / area * (face.normal / area);  // wall velocity
+                const Vector uw = geo.face_velocity(a, f);
                 Vector ut = w.u - uw;
                 ut -= ut.dot(nh) * nh;
                 tau = mu * ut / dist / q_inf;
@@ -978,6 +1039,8 @@ class MultiBlockSolver {
   P m_physics;
   ViscousData<P> m_viscous;
   Real m_physical_dt = 1;
+  bool m_in_step = false;
+  mesh::RigidMotion<D> m_motion;
   Real m_time = 0;
   Index m_steps = 0;
   ResidualTimings m_timings;

@@ -87,6 +87,20 @@ class ViscousMetrics {
 
   [[nodiscard]] const std::array<Index, D>& cells() const { return m_n; }
 
+  /// The metrics of the same centres after a rigid rotation x -> R x + t (a moving grid): with
+  /// A' = R A, J' = J, A'^{-T} = R A^{-T} and S' = R S, applied to the metrics as built (not
+  /// to the last rotation, so repeated calls do not accumulate round-off). R orthogonal.
+  void rotate(const Matrix& r) {
+    if (m_reference[0].empty())
+      for (int d = 0; d < D; ++d) m_reference[d] = m_faces[d];
+    for (int d = 0; d < D; ++d)
+      for (std::size_t k = 0; k < m_faces[d].size(); ++k) {
+        const FaceMetric& ref = m_reference[d][k];
+        m_faces[d][k].gradient.noalias() = r * ref.gradient;
+        m_faces[d][k].normal.noalias() = r * ref.normal;
+      }
+  }
+
   /// S_d = J grad xi_d at face f along d (f[d] in [-face_margin, n_d + face_margin]).
   [[nodiscard]] const Vector& face_normal(int d, const CellIndex& f) const { return face(d, f).normal; }
   /// A^{-T} at face f along d: grad phi = face_gradient_matrix * (dphi/dxi_0, ..., dphi/dxi_{D-1}).
@@ -128,6 +142,7 @@ class ViscousMetrics {
   std::array<Index, D> m_n;
   std::array<std::array<Index, D>, D> m_face_shape{};
   std::array<std::vector<FaceMetric>, D> m_faces;
+  std::array<std::vector<FaceMetric>, D> m_reference;  ///< as built (kept from the first rotate on)
   std::vector<Real> m_cell_jacobian;
 };
 

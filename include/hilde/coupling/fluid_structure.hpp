@@ -1,0 +1,155 @@
+// Fluid-structure coupling of a 2D flow solver on a rigidly moving grid with a structural model
+// (structure/): paper section 5. The grid moves with the airfoil (pitch about the elastic axis,
+// plunge), the loads are the flow's c_l and c_m about the moved elastic axis.
+//   full:  inside every pseudo iteration of a physical step, one flow iteration, the loads of the
+//          new flow state, one structural pseudo iteration (eq. 45) and the grid moved to the new
+//          pose; the step ends when both the flow criterion (eq. 41) and the structural max-norm
+//          criterion hold (the paper's "fully coupled" procedure).
+//   loose: the structure is advanced once per physical step, to convergence, with the loads of
+//          the end of the previous step; then the flow iterates on the fixed new position (a
+//          conventional staggered scheme, so the difference can be measured).
+// Prescribed and rigid structures (dynamic == false) just place the grid at their pose of the
+// end of the step.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "hilde/core/assert.hpp"
+#include "hilde/core/types.hpp"
+#include "hilde/mesh/rigid_motion.hpp"
+#include "hilde/solver/implicit_options.hpp"
+#include "hilde/structure/concepts.hpp"
+
+namespace hilde::coupling {
+
+enum class Coupling { full, loose };
+
+[[nodiscard]] inline std::string to_string(Coupling c) { return c == Coupling::full ? "full" : "loose"; }
+
+struct CouplingOptions {
+  Coupling mode = Coupling::full;
+  Real structure_tolerance = 1e-6;  ///< max-norm of the structural residual (section 5)
+  Index structure_max_iterations = 100;  ///< loose mode: cap of the structural iterations per step
+  Real elastic_axis_x = 0.25, elastic_axis_y = 0;  ///< rotation point in the reference grid
+  Real chord = 1;  ///< reference length of the coefficients
+  void validate() const {
+    require(std::isfinite(structure_tolerance) && structure_tolerance > 0,
+            "CouplingOptions: structure_tolerance must be > 0, got " + std::to_string(structure_tolerance));
+    require(structure_max_iterations >= 1, "CouplingOptions: structure_max_iterations must be >= 1");
+    require(std::isfinite(elastic_axis_x) && std::isfinite(elastic_axis_y),
+            "CouplingOptions: the elastic axis must be finite");
+    require(std::isfinite(chord) && chord > 0, "CouplingOptions: chord must be > 0, got " + std::to_string(chord));
+  }
+};
+
+/// What one coupled physical step did.
+struct StepReport {
+  solver::DualTimeReport flow;   ///< inner iterations and flow norms (converged: both criteria)
+  Real structure_residual = 0;   ///< max-norm of the last structural residual
+  Index structure_iterations = 0;
+};
+
+/// Couples `Flow` (solver::MultiBlockSolver in 2D: begin_physical_step, inner_iteration,
+/// end_physical_step, forces, set_motion) with the structural model `St`. Holds references: both
+/// must outlive it.
+template <class Flow, structure::StructuralModel St>
+class FluidStructure {
+ public:
+  FluidStructure(Flow& flow, St& structure, CouplingOptions options = {})
+      : m_flow(flow), m_structure(structure), m_options(options) {
+    m_options.validate();
+  }
+
+  /// Places the grid at the structure's current pose, starts both physical-time histories at
+  /// t0 and takes the loads of the current flow state.
+  void start(Real t0 = 0) {
+    m_flow.start_physical_time(t0);
+    attach(true);
+  }
+
+  /// Couples a structure to a flow whose physical-time history goes on (not restarted): a
+  /// structure released after a prescribed start-up (start_structure: its history starts at the
+  /// flow's time), or one restored from a checkpoint (start_structure = false). Places the grid at
+  /// the structure's pose and takes the loads there.
+  void attach(bool start_structure) {
+    if (start_structure) m_structure.start(m_flow.physical_time());
+    place();
+    m_forces = current_forces();
+  }
+
+  /// One physical step of size dto.dt. Collective.
+  StepReport step(const solver::DualTimeOptions& dto, const solver::ImplicitOptions& io) {
+    dto.validate();
+    io.validate();
+    StepReport rep;
+    m_structure.begin_step(dto.dt, dto.bdf2);
+    if (!St::dynamic || m_options.mode == Coupling::loose) {
+      const structure::Loads loads = loads_of(m_forces);
+      for (Index k = 0; k < m_options.structure_max_iterations; ++k) {
+        rep.structure_residual = m_structure.pseudo_iteration(loads);
+        rep.structure_iterations = k + 1;
+        if (!St::dynamic || rep.structure_residual <= m_options.structure_tolerance) break;
+      }
+      place();
+    }
+    m_flow.begin_physical_step(dto);
+    for (Index m = 0; m < dto.max_inner; ++m) {
+      const solver::ResidualNorms r = m_flow.inner_iteration(io, m);
+      rep.flow.add(r);
+      bool structure_done = true;
+      if (St::dynamic && m_options.mode == Coupling::full) {
+        rep.structure_residual = m_structure.pseudo_iteration(loads_of(current_forces()));
+        ++rep.structure_iterations;
+        place();
+        structure_done = rep.structure_residual <= m_options.structure_tolerance;
+      }
+      if (m + 1 >= dto.min_inner && dto.satisfied(rep.flow.first_l2, r) && structure_done) {
+        rep.flow.converged = true;
+        break;
+      }
+    }
+    m_flow.end_physical_step();
+    m_structure.end_step();
+    m_forces = current_forces();
+    return rep;
+  }
+
+  /// Coefficients at the end of the last step (or at start): c_m about the moved elastic axis.
+  [[nodiscard]] const auto& forces() const { return m_forces; }
+  /// For restarts: the loads the loose mode starts the next step from.
+  template <class Forces>
+  void set_forces(const Forces& f) {
+    m_forces = f;
+  }
+  [[nodiscard]] const CouplingOptions& options() const { return m_options; }
+
+  /// The rigid grid motion of a pose: pitch about the elastic axis, then plunge.
+  [[nodiscard]] mesh::RigidMotion<2> motion_of(const structure::Pose& p) const {
+    return mesh::pitch_plunge(p.alpha, p.h, p.alpha_dot, p.h_dot,
+                              Eigen::Matrix<Real, 2, 1>(m_options.elastic_axis_x, m_options.elastic_axis_y));
+  }
+
+ private:
+  void place() { m_flow.set_motion(motion_of(m_structure.pose())); }
+  [[nodiscard]] auto current_forces() const {
+    const Eigen::Matrix<Real, 2, 1> ea = m_flow.motion().pivot_position();
+    return m_flow.forces(m_options.chord, ea[0], ea[1]);
+  }
+  template <class Forces>
+  static structure::Loads loads_of(const Forces& f) {
+    structure::Loads l;
+    l.cl = f.cl;
+    l.cm = f.cm;
+    return l;
+  }
+
+  Flow& m_flow;
+  St& m_structure;
+  CouplingOptions m_options;
+  decltype(std::declval<const Flow&>().forces()) m_forces{};
+};
+
+}  // namespace hilde::coupling
