@@ -8,6 +8,8 @@ if(TARGET hilde::toml)  # steady_airfoil reads TOML case files (io/case_file.hpp
   target_link_libraries(hilde_examples_lib PUBLIC hilde::toml)
 endif()
 target_include_directories(hilde_examples_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# lco2d runs docs/plots/plot_lco.py from the source tree
+target_compile_definitions(hilde_examples_lib PRIVATE HILDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 hilde_target_options(hilde_examples_lib)
 
 if(HILDE_BUILD_EXAMPLES)

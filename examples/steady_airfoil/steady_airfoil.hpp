@@ -68,6 +68,9 @@ struct SteadyAirfoilConfig {
   std::string source = "<built-in default case>";  ///< where the configuration came from
 };
 
+/// Reads the [geometry] (but geometry.moment_x) and [grid] keys into c; the grid defaults follow
+/// c.rans and c.flow_reynolds (read those first). Shared with lco2d.
+void read_airfoil_grid_keys(io::CaseFile& cf, SteadyAirfoilConfig& c);
 /// Reads every key of the driver (docs/cases.md) from `cf`; does not call cf.finish().
 [[nodiscard]] SteadyAirfoilConfig read_steady_airfoil_case(io::CaseFile& cf);
 /// Markdown table of the keys (what `steady_airfoil --list-keys` prints and docs/cases.md holds).

@@ -10,12 +10,15 @@
 #include <string>
 #include <vector>
 
+#include "hilde/flux/low_diffusion_ecusp.hpp"
+#include "hilde/flux/roe.hpp"
 #include "hilde/gas/ideal_gas.hpp"
 #include "hilde/io/vtk.hpp"
 #include "hilde/mesh/block_topology.hpp"
 #include "hilde/solver/errors.hpp"
 #include "hilde/solver/multiblock_solver.hpp"
 #include "hilde/solver/physics.hpp"
+#include "hilde/reconstruction/weno5.hpp"
 #include "hilde/viscous/central4.hpp"
 #include "steady_airfoil/steady_airfoil.hpp"
 
@@ -35,6 +38,10 @@ struct AirfoilSolution {
   std::vector<std::vector<io::VtkArray>> fields;
 };
 
+/// The grid (generated from cfg's geometry and grid keys, or read), split into cfg.blocks, the
+/// free stream at cfg.alpha_deg and the chord and moment reference (steady_airfoil.cpp).
+AirfoilProblem make_airfoil_problem(const SteadyAirfoilConfig& cfg, const AirfoilHooks& hooks);
+
 // One function per solver configuration, each defined in its own TU.
 AirfoilSolution solve_weno5_lde(const AirfoilProblem& pb, const SteadyAirfoilConfig& cfg, const AirfoilHooks& hooks);
 AirfoilSolution solve_weno5_roe(const AirfoilProblem& pb, const SteadyAirfoilConfig& cfg, const AirfoilHooks& hooks);
@@ -47,6 +54,13 @@ using AirfoilRans = solver::Rans<viscous::Central4>;
 inline AirfoilRans airfoil_rans(const SteadyAirfoilConfig& cfg) {
   return AirfoilRans{viscous::Transport<>(cfg.flow_reynolds, cfg.mach, cfg.gamma, gas::Sutherland(cfg.t_inf))};
 }
+
+/// The two RANS solver types, each instantiated once (solver_rans_weno5_lde.cpp,
+/// solver_rans_weno5_roe.cpp) and used by steady_airfoil and lco2d.
+using RansSolverLDE = solver::MultiBlockSolver<2, reconstruction::Weno5, flux::LowDiffusionECusp, time::SspRk3, 1,
+                                               parallel::SerialCommunicator, AirfoilRans>;
+using RansSolverRoe = solver::MultiBlockSolver<2, reconstruction::Weno5, flux::Roe, time::SspRk3, 1,
+                                               parallel::SerialCommunicator, AirfoilRans>;
 
 /// A stall is "no new minimum of the residual, lower than this factor times the best so far, for
 /// cfg.stall_iterations iterations" (docs/cases.md, solver.stall_iterations).
@@ -264,3 +278,10 @@ AirfoilSolution solve_with(const AirfoilProblem& pb, const SteadyAirfoilConfig& 
 }
 
 }  // namespace hilde::examples::detail
+
+extern template class hilde::solver::MultiBlockSolver<2, hilde::reconstruction::Weno5, hilde::flux::LowDiffusionECusp,
+                                                      hilde::time::SspRk3, 1, hilde::parallel::SerialCommunicator,
+                                                      hilde::examples::detail::AirfoilRans>;
+extern template class hilde::solver::MultiBlockSolver<2, hilde::reconstruction::Weno5, hilde::flux::Roe,
+                                                      hilde::time::SspRk3, 1, hilde::parallel::SerialCommunicator,
+                                                      hilde::examples::detail::AirfoilRans>;

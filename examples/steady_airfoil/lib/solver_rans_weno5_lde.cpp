@@ -5,11 +5,6 @@
 #include "hilde/reconstruction/weno5.hpp"
 #include "steady_airfoil/lib/run_airfoil_impl.hpp"
 
-namespace hilde::examples::detail {
-using RansSolverLDE = solver::MultiBlockSolver<2, reconstruction::Weno5, flux::LowDiffusionECusp, time::SspRk3, 1,
-                                                parallel::SerialCommunicator, AirfoilRans>;
-}  // namespace hilde::examples::detail
-
 template class hilde::solver::MultiBlockSolver<2, hilde::reconstruction::Weno5, hilde::flux::LowDiffusionECusp, hilde::time::SspRk3, 1,
                                                hilde::parallel::SerialCommunicator, hilde::examples::detail::AirfoilRans>;
 

@@ -5,17 +5,12 @@
 #include "hilde/reconstruction/weno5.hpp"
 #include "steady_airfoil/lib/run_airfoil_impl.hpp"
 
-namespace hilde::examples::detail {
-using RansSolverROE = solver::MultiBlockSolver<2, reconstruction::Weno5, flux::Roe, time::SspRk3, 1,
-                                                parallel::SerialCommunicator, AirfoilRans>;
-}  // namespace hilde::examples::detail
-
 template class hilde::solver::MultiBlockSolver<2, hilde::reconstruction::Weno5, hilde::flux::Roe, hilde::time::SspRk3, 1,
                                                hilde::parallel::SerialCommunicator, hilde::examples::detail::AirfoilRans>;
 
 namespace hilde::examples::detail {
 AirfoilSolution solve_rans_weno5_roe(const AirfoilProblem& pb, const SteadyAirfoilConfig& cfg, const AirfoilHooks& hooks) {
-  return solve_with<RansSolverROE>(pb, cfg, hooks, gas::IdealGas<2, 1>(cfg.gamma), reconstruction::Weno5(cfg.weno_epsilon),
+  return solve_with<RansSolverRoe>(pb, cfg, hooks, gas::IdealGas<2, 1>(cfg.gamma), reconstruction::Weno5(cfg.weno_epsilon),
                                  flux::Roe{}, airfoil_rans(cfg));
 }
 }  // namespace hilde::examples::detail

@@ -41,9 +41,7 @@ std::string stop_reason_key(StopReason r) {
   return "?";
 }
 
-SteadyAirfoilConfig read_steady_airfoil_case(io::CaseFile& cf) {
-  SteadyAirfoilConfig c;
-  c.source = cf.name();
+void read_airfoil_grid_keys(io::CaseFile& cf, SteadyAirfoilConfig& c) {
   // [geometry]
   const bool has_coords = cf.present("geometry.coordinates"), has_grid = cf.present("geometry.grid_file");
   const auto coords = cf.path("geometry.coordinates", "",
@@ -57,19 +55,6 @@ SteadyAirfoilConfig read_steady_airfoil_case(io::CaseFile& cf) {
   if (has_grid) c.grid_file = grid_file.string();
   if (has_coords && has_grid)
     cf.fail("geometry.grid_file", "give either geometry.coordinates or geometry.grid_file, not both");
-  c.moment_x = cf.real("geometry.moment_x", io::Range::closed(-1, 2), 0.25,
-                       "pitching-moment reference point along the chord line, from the leading edge [x/c]");
-  // [flow] model first: the RANS grid defaults follow from it
-  c.rans = cf.string_choice("flow.model", {"euler", "sa"}, "euler",
-                            "equations: inviscid (slip wall) or RANS with Spalart-Allmaras (no-slip adiabatic "
-                            "wall, fully turbulent, WENO5 only) [-]") == "sa";
-  c.flow_reynolds = cf.real("flow.reynolds", io::Range{.low = 1e2, .high = 1e10}, 1.727e6,
-                            "chord Reynolds number rho U c / mu of the RANS run (flow.model = \"sa\") [-]");
-  c.t_inf = cf.real("flow.t_inf", io::Range{.low = 50, .high = 2000}, 273.0,
-                    "free-stream static temperature for Sutherland's law (flow.model = \"sa\") [K]");
-  if (!c.rans)
-    for (const char* k : {"flow.reynolds", "flow.t_inf"})
-      if (cf.present(k)) cf.fail(k, "applies to flow.model = \"sa\" only");
   // [grid]
   const char* generated = " (generated grids only)";
   c.ni = cf.integer("grid.ni", io::IntRange::closed(17, 20001), 193,
@@ -98,6 +83,25 @@ SteadyAirfoilConfig read_steady_airfoil_case(io::CaseFile& cf) {
   if (has_grid)
     for (const char* k : {"grid.ni", "grid.nj", "grid.y_plus", "grid.reynolds", "grid.first_spacing", "grid.farfield"})
       if (cf.present(k)) cf.fail(k, "applies to generated grids only, not to geometry.grid_file");
+}
+
+SteadyAirfoilConfig read_steady_airfoil_case(io::CaseFile& cf) {
+  SteadyAirfoilConfig c;
+  c.source = cf.name();
+  c.moment_x = cf.real("geometry.moment_x", io::Range::closed(-1, 2), 0.25,
+                       "pitching-moment reference point along the chord line, from the leading edge [x/c]");
+  // [flow] model first: the RANS grid defaults follow from it
+  c.rans = cf.string_choice("flow.model", {"euler", "sa"}, "euler",
+                            "equations: inviscid (slip wall) or RANS with Spalart-Allmaras (no-slip adiabatic "
+                            "wall, fully turbulent, WENO5 only) [-]") == "sa";
+  c.flow_reynolds = cf.real("flow.reynolds", io::Range{.low = 1e2, .high = 1e10}, 1.727e6,
+                            "chord Reynolds number rho U c / mu of the RANS run (flow.model = \"sa\") [-]");
+  c.t_inf = cf.real("flow.t_inf", io::Range{.low = 50, .high = 2000}, 273.0,
+                    "free-stream static temperature for Sutherland's law (flow.model = \"sa\") [K]");
+  if (!c.rans)
+    for (const char* k : {"flow.reynolds", "flow.t_inf"})
+      if (cf.present(k)) cf.fail(k, "applies to flow.model = \"sa\" only");
+  read_airfoil_grid_keys(cf, c);
   // [flow]
   c.mach = cf.real("flow.mach", io::Range{.low = 0, .high = 5, .open_low = true}, 0.768,
                    "free-stream Mach number [-]");
@@ -210,7 +214,9 @@ mesh::BlockSides<2> ogrid_sides(bool rans) {
   return mesh::o_grid_sides(rans ? mesh::SideKind::no_slip_wall : mesh::SideKind::slip_wall);
 }
 
-detail::AirfoilProblem make_problem(const SteadyAirfoilConfig& cfg, const AirfoilHooks& hooks) {
+}  // namespace
+
+detail::AirfoilProblem detail::make_airfoil_problem(const SteadyAirfoilConfig& cfg, const AirfoilHooks& hooks) {
   detail::AirfoilProblem pb;
   mesh::StructuredGrid<2> grid({1, 1});
   Eigen::Vector2d le, te;
@@ -279,11 +285,9 @@ detail::AirfoilProblem make_problem(const SteadyAirfoilConfig& cfg, const Airfoi
   return pb;
 }
 
-}  // namespace
-
 SteadyAirfoilResult run_steady_airfoil(const SteadyAirfoilConfig& cfg, const AirfoilHooks& hooks) {
   const auto t0 = std::chrono::steady_clock::now();
-  const detail::AirfoilProblem pb = make_problem(cfg, hooks);
+  const detail::AirfoilProblem pb = detail::make_airfoil_problem(cfg, hooks);
   const double grid_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   say(hooks, fmt::format("{} blocks ({} x {}), {} cells; {}, CFL {}, M = {}, alpha = {} deg; chord {:.6g}, moment "
                          "about ({:.4g}, {:.4g})",

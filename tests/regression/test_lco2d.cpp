@@ -1,0 +1,137 @@
+// The lco2d driver through its facade, on a coarse NLR 7301 grid (65 x 33 nodes): a run of 2N steps
+// and a run of N steps + restart from its checkpoint + N steps give identical histories and
+// identical final checkpoints (bit for bit); a stop request (Ctrl-C) ends the run after the
+// current step with a checkpoint that continues exactly too; a damaged or foreign checkpoint is
+// refused; bad case files name the key; docs/cases.md holds the driver's key table.
+#include <catch2/catch.hpp>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "hilde/io/case_error.hpp"
+#include "lco2d/lco2d.hpp"
+#include "support/airfoils.hpp"
+
+using namespace hilde;
+namespace ex = hilde::examples;
+
+namespace {
+
+std::filesystem::path scratch() {
+  const auto d = std::filesystem::temp_directory_path() / "hilde_lco2d_tests";
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  REQUIRE(f.good());
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+std::string write_case(const std::string& name, const std::string& text) {
+  const auto p = scratch() / name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p.string();
+}
+
+/// Case E's structure on a tiny grid, a large time step (so a few steps move the airfoil), loose
+/// inner tolerance: a fast run that still exercises flow, structure, coupling and grid motion.
+ex::Lco2dConfig tiny_case(const std::string& out, Real t_end) {
+  const std::string text = "[geometry]\ncoordinates = \"" + test_support::nlr7301_path() +
+                           "\"\n[grid]\nni = 65\nnj = 33\nblocks = [2, 1]\n[structure]\ninitial_aoa_deg = 1.0\n"
+                           "[time]\ndt = 0.05\nmax_inner = 8\n[stop]\nt_end = " +
+                           std::to_string(t_end) + "\n[output]\nevery = 0\ncheckpoint_every = 3\nplots = false\n";
+  auto c = ex::load_lco2d_case(write_case("tiny.toml", text));
+  c.directory = (scratch() / out).string();
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("lco2d: N steps + restart + N steps == 2N steps, bit for bit", "[regression][lco2d]") {
+  const auto whole = ex::run_lco2d(tiny_case("whole", 0.4));
+  REQUIRE(whole.stop == "t_end");
+  REQUIRE(whole.steps == 8);
+  const auto first = ex::run_lco2d(tiny_case("split", 0.2));
+  REQUIRE(first.steps == 4);
+  const auto split_ck = (scratch() / "split" / "checkpoint.bin").string();
+  const auto second = ex::run_lco2d(tiny_case("split", 0.4), {}, split_ck);
+  REQUIRE(second.steps == 8);
+  const std::string h_whole = slurp(scratch() / "whole" / "history.csv");
+  const std::string h_split = slurp(scratch() / "split" / "history.csv");
+  CHECK(h_whole == h_split);
+  CHECK(slurp(scratch() / "whole" / "checkpoint.bin") == slurp(split_ck));
+  // the airfoil did move: the check above compares a real motion
+  CHECK(h_whole.size() > 8 * 60);
+  CHECK(whole.inner_total > 8);
+}
+
+TEST_CASE("lco2d: a stop request leaves a checkpoint that continues exactly", "[regression][lco2d]") {
+  const auto whole = ex::run_lco2d(tiny_case("whole2", 0.3));
+  REQUIRE(whole.steps == 6);
+  volatile std::sig_atomic_t stop = 0;
+  ex::LcoHooks hooks;
+  hooks.stop = &stop;
+  Index seen = 0;
+  hooks.progress = [&](const ex::LcoProgress& p) {
+    seen = p.step;
+    if (p.step == 2) stop = 1;  // as the SIGINT handler would
+  };
+  auto c = tiny_case("stopped", 0.3);
+  c.every = 1;
+  const auto cut = ex::run_lco2d(c, hooks);
+  CHECK(cut.stop == "interrupted");
+  CHECK(cut.steps == 2);
+  CHECK(seen == 2);
+  const auto ck = (scratch() / "stopped" / "checkpoint.bin").string();
+  const auto rest = ex::run_lco2d(tiny_case("stopped", 0.3), {}, ck);
+  CHECK(rest.steps == 6);
+  CHECK(slurp(scratch() / "whole2" / "history.csv") == slurp(scratch() / "stopped" / "history.csv"));
+}
+
+TEST_CASE("lco2d: foreign and damaged checkpoints are refused", "[regression][lco2d]") {
+  (void)ex::run_lco2d(tiny_case("ck", 0.1));
+  const auto ck = scratch() / "ck" / "checkpoint.bin";
+  // another case (another time step) must not continue from it
+  auto other = tiny_case("ck_other", 0.2);
+  other.dt = 0.04;
+  CHECK_THROWS_WITH(ex::run_lco2d(other, {}, ck.string()), Catch::Contains("written for another case"));
+  // a truncated file
+  const std::string bytes = slurp(ck);
+  const auto cut = scratch() / "ck" / "cut.bin";
+  std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  CHECK_THROWS_WITH(ex::run_lco2d(tiny_case("ck_cut", 0.2), {}, cut.string()), Catch::Contains("truncated"));
+  CHECK_THROWS_WITH(ex::run_lco2d(tiny_case("ck_none", 0.2), {}, (scratch() / "nope.bin").string()),
+                    Catch::Contains("cannot open the checkpoint"));
+}
+
+TEST_CASE("lco2d: bad case files name the key", "[regression][lco2d][case]") {
+  auto error_of = [](const std::string& text) -> io::CaseError {
+    try {
+      (void)ex::load_lco2d_case(write_case("bad.toml", text));
+    } catch (const io::CaseError& e) {
+      return e;
+    }
+    FAIL("no CaseError for:\n" << text);
+    throw std::logic_error("unreachable");
+  };
+  CHECK(error_of("[structure]\nmu = -3\n").key() == "structure.mu");
+  CHECK(error_of("[structure]\nmodel = \"rigid\"\nalpha0_deg = 1\n").key() == "structure.alpha0_deg");
+  CHECK(error_of("[time]\nmax_inner = 5\nmin_inner = 6\n").key() == "time.min_inner");
+  CHECK(error_of("[stop]\nlco_cycle = 3\n").key() == "stop.lco_cycle");  // unknown key (typo)
+  CHECK(error_of("[structure]\nx_alpha = 0.5\n").key() == "structure.x_alpha");
+  CHECK(error_of("[motion]\nomega = 0.3\n").key() == "motion.omega");  // not with the 2-DOF structure
+}
+
+TEST_CASE("lco2d: docs/cases.md holds the driver's key table", "[regression][lco2d][case]") {
+  const auto doc = std::filesystem::path(__FILE__).parent_path() / ".." / ".." / "docs" / "cases.md";
+  const std::string text = slurp(doc);
+  const std::string table = ex::lco2d_key_table();
+  INFO("regenerate the table with: lco2d --list-keys\n" << table);
+  CHECK(text.find(table) != std::string::npos);
+}
