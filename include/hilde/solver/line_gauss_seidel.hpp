@@ -10,13 +10,16 @@
 // Lines run along `line_axis` (block-tridiagonal Thomas solves, solver/block_tridiagonal.hpp);
 // the sweep goes across the other axes forward or backward using the latest dQ of the lines
 // already solved (Gauss–Seidel) and the ghost dQ for cells beyond the block (the halo of the
-// neighbour block's latest values, zero at physical boundaries). Usable on one block alone.
+// neighbour block's latest values, zero at physical boundaries). The R_f are computed once per
+// pseudo iteration (prepare(): u and r stay fixed during its sweeps) and stored per face; the
+// neighbours' Jacobians A(Q_nb; n) are formed on the fly. Usable on one block alone.
 #pragma once
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
 #include <span>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -29,28 +32,36 @@
 
 namespace hilde::solver {
 
-/// One scalar per face of a block, faces numbered as in the geometry: face(d, f) for f with
-/// f_d in 0..n_d (the low face of cell f along d).
-template <int D>
-class FaceScalars {
+/// One value of type T per face of a block, faces numbered as in the geometry: face(d, f) for f
+/// with f_d in 0..n_d (the low face of cell f along d).
+template <int D, class T>
+class FaceValues {
  public:
   using CellIndex = std::array<Index, D>;
-  FaceScalars() = default;
-  explicit FaceScalars(const CellIndex& cells) : m_n(cells) {
+  FaceValues() = default;
+  explicit FaceValues(const CellIndex& cells, const T& value = T{}) { resize(cells, value); }
+  /// Reshapes for `cells`, every value set to `value`.
+  void resize(const CellIndex& cells, const T& value = T{}) {
+    m_n = cells;
     for (int d = 0; d < D; ++d) {
       CellIndex s = cells;
       s[d] += 1;
       m_shape[d] = s;
       Index count = 1;
       for (int a = 0; a < D; ++a) count *= s[a];
-      m_v[d].assign(static_cast<std::size_t>(count), 0.0);
+      m_v[d].assign(static_cast<std::size_t>(count), value);
     }
   }
-  [[nodiscard]] Real& operator()(int d, const CellIndex& f) { return m_v[d][flat(d, f)]; }
-  [[nodiscard]] Real operator()(int d, const CellIndex& f) const { return m_v[d][flat(d, f)]; }
+  /// Frees the storage (cells() keeps its value).
+  void clear() {
+    for (auto& v : m_v) std::vector<T>().swap(v);
+  }
+  [[nodiscard]] T& operator()(int d, const CellIndex& f) { return m_v[d][flat(d, f)]; }
+  [[nodiscard]] const T& operator()(int d, const CellIndex& f) const { return m_v[d][flat(d, f)]; }
   [[nodiscard]] const CellIndex& cells() const { return m_n; }
   [[nodiscard]] const CellIndex& shape(int d) const { return m_shape[d]; }
-  void fill(Real x) {
+  [[nodiscard]] bool empty() const { return m_v[0].empty(); }
+  void fill(const T& x) {
     for (auto& v : m_v) std::fill(v.begin(), v.end(), x);
   }
 
@@ -62,8 +73,12 @@ class FaceScalars {
   }
   CellIndex m_n{};
   std::array<CellIndex, D> m_shape{};
-  std::array<std::vector<Real>, D> m_v;
+  std::array<std::vector<T>, D> m_v;
 };
+
+/// One scalar per face (the face coefficients r_f of the implicit left-hand side).
+template <int D>
+using FaceScalars = FaceValues<D, Real>;
 
 /// Inviscid face coefficients r_f = scale * spectral radius at the mean of the two cells' states
 /// (ghost states at the block sides must be filled). Adds to `r` (so viscous parts can be added
@@ -82,6 +97,9 @@ void add_inviscid_face_radii(const BlockField<D>& u, const Geometry& geo, const 
 }
 
 /// Workspace and sweep of the line Gauss–Seidel relaxation for gas G (N = G::n_vars).
+/// prepare() stores the faces' dissipation blocks R_f once per pseudo iteration (u and r do not
+/// change during its sweeps); diagonal(), off_diagonal() and sweep() then use them. The blocks
+/// of the Roe-type LHS take D N^2 doubles per cell (the Rusanov-type only a copy of r).
 template <int D, class G>
 class LineGaussSeidel {
  public:
@@ -94,10 +112,10 @@ class LineGaussSeidel {
   /// Left-hand-side dissipation: false, r_f I (the Rusanov-type split); true, the Roe-type
   /// |A| of the face's mean state (flux::roe_dissipation_matrix, entropy fix `delta`) plus the
   /// non-inviscid part of r_f (the caller then leaves the inviscid radius out of r).
+  /// Read by prepare(); changing them takes a new prepare() before the next sweep.
   bool roe = false;
   Real delta = 0.1;
 
-  /// Dissipation block of the face on `side` of `axis` of cell c.
   /// The face (its index) and the neighbour cell of cell c on `side` of `axis`.
   static std::pair<CellIndex, CellIndex> face_and_neighbour(const CellIndex& c, int axis, bool high) {
     CellIndex f = c, nb = c;
@@ -106,70 +124,93 @@ class LineGaussSeidel {
     return {f, nb};
   }
 
+  /// Stores every face's dissipation block from the state u (ghosts filled: they enter the faces
+  /// at the block sides) and the face coefficients r; once per pseudo iteration, before the
+  /// sweeps (and after any change of u, r, roe or delta).
   template <class Geometry>
-  Block dissipation(const BlockField<D>& u, const Geometry& geo, const FaceScalars<D>& r, const G& gas,
-                    const CellIndex& c, int axis, bool high) const {
-    const auto [f, nb] = face_and_neighbour(c, axis, high);
-    Block m = r(axis, f) * Block::Identity();
-    if (roe) {
-      const Conserved qm =
-          0.5 * (Conserved(Eigen::Map<const Conserved>(u.cell(c))) + Conserved(Eigen::Map<const Conserved>(u.cell(nb))));
-      m += flux::roe_dissipation_matrix<G>(qm, geo.face(axis, f), gas, delta);
+  void prepare(const BlockField<D>& u, const Geometry& geo, const FaceScalars<D>& r, const G& gas) {
+    if (r.cells() != u.cells())
+      throw std::invalid_argument("LineGaussSeidel::prepare: face coefficients and state of different blocks");
+    m_prepared_roe = roe;
+    if (!roe) {
+      m_blocks.clear();
+      m_r = r;
+      return;
     }
-    return m;
+    m_r.clear();
+    if (m_blocks.empty() || m_blocks.cells() != r.cells()) m_blocks.resize(r.cells(), Block::Zero());
+    for (int d = 0; d < D; ++d)
+      for_each_index_in_box<D>(m_blocks.shape(d), [&](const CellIndex& f) {
+        CellIndex lo = f;
+        lo[d] -= 1;
+        const Conserved qm =
+            0.5 * (Conserved(Eigen::Map<const Conserved>(u.cell(f))) + Conserved(Eigen::Map<const Conserved>(u.cell(lo))));
+        Block& m = m_blocks(d, f);
+        m = r(d, f) * Block::Identity();
+        m += flux::roe_dissipation_matrix<G>(qm, geo.face(d, f), gas, delta);
+      });
+  }
+
+  /// Dissipation block R_f of the face f of `axis` (as prepared).
+  [[nodiscard]] Block dissipation(int axis, const CellIndex& f) const {
+    if (m_prepared_roe) return m_blocks(axis, f);
+    return m_r(axis, f) * Block::Identity();
   }
 
   /// Diagonal block D_i from the caller's diagonal d (N values per cell, e.g. V/dtau on every
   /// component plus a source Jacobian on the scalars) and the faces' dissipation blocks (the
   /// A(Q_i; n) parts cancel: the face vectors of a cell close).
   template <class Geometry>
-  Block diagonal(const BlockField<D>& u, const Geometry& geo, const FaceScalars<D>& r, const G& gas,
-                 const Real* d_cell, const CellIndex& c) const {
+  [[nodiscard]] Block diagonal(const Geometry& geo, const Real* d_cell, const CellIndex& c) const {
     Block m = Eigen::Map<const Vec>(d_cell).asDiagonal();
     Real lt = 0;
     for (int a = 0; a < D; ++a) {
       CellIndex hi = c;
       hi[a] += 1;
       lt += geo.face(a, hi).lt - geo.face(a, c).lt;  // sum of outward l_t (zero on a static grid)
-      if (roe) {
-        m += 0.5 * (dissipation(u, geo, r, gas, c, a, false) + dissipation(u, geo, r, gas, c, a, true));
+      if (m_prepared_roe) {
+        m += 0.5 * (m_blocks(a, c) + m_blocks(a, hi));
       } else {
-        m.diagonal().array() += 0.5 * (r(a, c) + r(a, hi));
+        m.diagonal().array() += 0.5 * (m_r(a, c) + m_r(a, hi));
       }
     }
     m.diagonal().array() += 0.5 * lt;
     return m;
   }
 
-  /// Neighbour block O_f of cell c across its face on `side` of `axis`.
+  /// Neighbour block O_f of cell c across its face on `side` of `axis` (the Jacobian of the
+  /// neighbour's state on the fly, the dissipation block as prepared).
   template <class Geometry>
-  Block off_diagonal(const BlockField<D>& u, const Geometry& geo, const FaceScalars<D>& r, const G& gas,
-                     const CellIndex& c, int axis, bool high) const {
+  [[nodiscard]] Block off_diagonal(const BlockField<D>& u, const Geometry& geo, const G& gas, const CellIndex& c,
+                                   int axis, bool high) const {
     const auto [f, nb] = face_and_neighbour(c, axis, high);
     const auto& face = geo.face(axis, f);
     const Real sgn = high ? 1.0 : -1.0;
     const flux::FaceGeometry<G::dim> out{sgn * face.normal, sgn * face.lt};
     Block o = flux::inviscid_jacobian<G>(Conserved(Eigen::Map<const Conserved>(u.cell(nb))), out, gas);
-    if (roe)
-      o -= dissipation(u, geo, r, gas, c, axis, high);
+    if (m_prepared_roe)
+      o -= m_blocks(axis, f);
     else
-      o.diagonal().array() -= r(axis, f);
+      o.diagonal().array() -= m_r(axis, f);
     return 0.5 * o;
   }
 
   /// One sweep over all lines along `line_axis`, forward (ascending transverse indices) or
-  /// backward. `d` holds the caller's diagonal (N per cell), `b` the right-hand side (N per
-  /// cell); dq (with ghosts) is updated in place. u's ghosts must be filled (they enter the
-  /// blocks of the faces at the block sides).
+  /// backward, with the dissipation blocks of the last prepare() (of this u). `d` holds the
+  /// caller's diagonal (N per cell), `b` the right-hand side (N per cell); dq (with ghosts) is
+  /// updated in place. u's ghosts must be filled (they enter the Jacobians of the neighbours
+  /// beyond the block sides).
   /// `ghost_jacobian(c, axis, high)` returns, for a boundary cell c whose face on that side is a
   /// physical boundary, a pointer to dQ_ghost/dQ_c (the linearised boundary condition: the
   /// ghost's change follows the cell's, which folds O_f J into the cell's diagonal block), or
   /// nullptr where the ghost's dQ is to be read from dq (block interfaces: the halo).
   template <class Geometry, class GhostJacobian>
-  void sweep(const BlockField<D>& u, const Geometry& geo, const G& gas, const FaceScalars<D>& r,
-             const BlockField<D>& d, const BlockField<D>& b, BlockField<D>& dq, int line_axis, bool forward,
-             GhostJacobian&& ghost_jacobian) {
+  void sweep(const BlockField<D>& u, const Geometry& geo, const G& gas, const BlockField<D>& d,
+             const BlockField<D>& b, BlockField<D>& dq, int line_axis, bool forward, GhostJacobian&& ghost_jacobian) {
     const CellIndex n = u.cells();
+    const auto& store_cells = m_prepared_roe ? m_blocks.cells() : m_r.cells();
+    if (roe != m_prepared_roe || (m_prepared_roe ? m_blocks.empty() : m_r.empty()) || store_cells != n)
+      throw std::logic_error("LineGaussSeidel::sweep: prepare() the face blocks for this state and LHS type first");
     const Index len = n[line_axis];
     lower_.resize(std::size_t(len));
     diag_.resize(std::size_t(len));
@@ -191,7 +232,7 @@ class LineGaussSeidel {
         c[line_axis] = j;
         const auto js = std::size_t(j);
         Vec rhs = Eigen::Map<const Vec>(b.cell(c));
-        diag_[js] = diagonal(u, geo, r, gas, d.cell(c), c);
+        diag_[js] = diagonal(geo, d.cell(c), c);
         // a neighbour beyond the block: a physical ghost folds into the diagonal, a halo cell's
         // latest dQ goes to the right-hand side
         auto outside = [&](int a, bool high, const Block& o) {
@@ -206,7 +247,7 @@ class LineGaussSeidel {
         for (int a = 0; a < D; ++a) {
           if (a == line_axis) continue;
           for (bool high : {false, true}) {
-            const Block o = off_diagonal(u, geo, r, gas, c, a, high);
+            const Block o = off_diagonal(u, geo, gas, c, a, high);
             if ((high && c[a] == n[a] - 1) || (!high && c[a] == 0)) {
               outside(a, high, o);
             } else {
@@ -216,8 +257,8 @@ class LineGaussSeidel {
             }
           }
         }
-        lower_[js] = off_diagonal(u, geo, r, gas, c, line_axis, false);
-        upper_[js] = off_diagonal(u, geo, r, gas, c, line_axis, true);
+        lower_[js] = off_diagonal(u, geo, gas, c, line_axis, false);
+        upper_[js] = off_diagonal(u, geo, gas, c, line_axis, true);
         if (j == 0) outside(line_axis, false, lower_[js]);
         if (j == len - 1) outside(line_axis, true, upper_[js]);
         rhs_[js] = rhs;
@@ -234,6 +275,9 @@ class LineGaussSeidel {
   std::vector<Block> lower_, diag_, upper_;
   std::vector<Vec> rhs_;
   BlockTridiagonal<N> thomas_;
+  bool m_prepared_roe = false;
+  FaceValues<D, Block> m_blocks;  ///< R_f = r_f I + |A|_f (Roe-type)
+  FaceScalars<D> m_r;             ///< r_f (Rusanov-type: R_f = r_f I)
 };
 
 }  // namespace hilde::solver

@@ -671,6 +671,7 @@ class MultiBlockSolver {
       m_lgs[ls].roe = io.roe_lhs;
       m_lgs[ls].delta = io.entropy_fix;
       if constexpr (P::viscous) add_viscous_face_radii(l, r);
+      m_lgs[ls].prepare(m_u[ls], geo, r, m_gas);  // the faces' dissipation blocks, once for all sweeps
       Real s = 0, mx = 0;
       for_each_cell<D>(geo.cells(), [&](const CellIndex& i) {
         const Real v = geo.volume(i);
@@ -720,8 +721,8 @@ class MultiBlockSolver {
             const auto& side = jac[std::size_t(a)][high ? 1 : 0];
             return side.empty() ? nullptr : &side[side_index(n, a, c)];
           };
-          m_lgs[ls].sweep(m_u[ls], m_geometry[ls], m_gas, m_radii[ls], m_diag[ls], m_rhs[ls], m_dq[ls], io.line_axis,
-                          forward, ghost_jacobian);
+          m_lgs[ls].sweep(m_u[ls], m_geometry[ls], m_gas, m_diag[ls], m_rhs[ls], m_dq[ls], io.line_axis, forward,
+                          ghost_jacobian);
         });
       }
     m_last_good = m_u;

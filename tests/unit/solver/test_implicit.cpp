@@ -152,6 +152,7 @@ TEST_CASE("line Gauss-Seidel sweeps converge to the dense solve of their system"
       for (int a = 0; a < 2; ++a)
         for_each_index_in_box<2>(rr.shape(a), [&](const std::array<Index, 2>& f) { rr(a, f) = 0.1 * r(a, f); });
     const solver::FaceScalars<2>& rf = roe ? rr : r;
+    proto.prepare(u, geo, rf, gas);
     // the dense system, from the same blocks
     const int cells = int(ni * nj);
     auto id = [&](Index i, Index j) { return int(i * nj + j); };
@@ -159,10 +160,10 @@ TEST_CASE("line Gauss-Seidel sweeps converge to the dense solve of their system"
     Eigen::VectorXd rhs(N * cells);
     solver::for_each_cell<2>({ni, nj}, [&](const std::array<Index, 2>& c) {
       const int row = id(c[0], c[1]);
-      Block diag = proto.diagonal(u, geo, rf, gas, d.cell(c), c);
+      Block diag = proto.diagonal(geo, d.cell(c), c);
       for (int a = 0; a < 2; ++a)
         for (bool high : {false, true}) {
-          const Block o = proto.off_diagonal(u, geo, rf, gas, c, a, high);
+          const Block o = proto.off_diagonal(u, geo, gas, c, a, high);
           std::array<Index, 2> nb = c;
           nb[a] += high ? 1 : -1;
           if (nb[a] < 0 || nb[a] >= (a == 0 ? ni : nj))
@@ -174,12 +175,20 @@ TEST_CASE("line Gauss-Seidel sweeps converge to the dense solve of their system"
       rhs.segment(N * row, N) = Eigen::Map<const Vec>(b.cell(c));
     });
     const Eigen::VectorXd x = m.partialPivLu().solve(rhs);
+    {  // the sweep needs the face blocks of prepare() for the LHS type it runs
+      LGS unprepared;
+      unprepared.roe = roe;
+      CHECK_THROWS_AS(unprepared.sweep(u, geo, gas, d, b, dq, 1, true, ghost_jacobian), std::logic_error);
+      LGS switched = proto;
+      switched.roe = !roe;
+      CHECK_THROWS_AS(switched.sweep(u, geo, gas, d, b, dq, 1, true, ghost_jacobian), std::logic_error);
+    }
     for (int line_axis : {0, 1}) {
       std::fill(dq.raw(), dq.raw() + dq.size(), 0.0);
       LGS lgs = proto;
       Real err = 0;
       for (int it = 0; it < 60; ++it)
-        for (bool forward : {true, false}) lgs.sweep(u, geo, gas, rf, d, b, dq, line_axis, forward, ghost_jacobian);
+        for (bool forward : {true, false}) lgs.sweep(u, geo, gas, d, b, dq, line_axis, forward, ghost_jacobian);
       solver::for_each_cell<2>({ni, nj}, [&](const std::array<Index, 2>& c) {
         err = std::max(err, (Eigen::Map<const Vec>(dq.cell(c)) - x.segment(N * id(c[0], c[1]), N)).cwiseAbs().maxCoeff());
       });
