@@ -135,4 +135,17 @@ int guarded_main(const char* program, int (*body)(int, char**), int argc, char**
   }
 }
 
+namespace {
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void on_sigint(int) {
+  g_stop = 1;
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the program at once
+}
+}  // namespace
+
+const volatile std::sig_atomic_t* install_stop_on_sigint() {
+  std::signal(SIGINT, on_sigint);
+  return &g_stop;
+}
+
 }  // namespace hilde::examples

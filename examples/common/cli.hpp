@@ -2,6 +2,7 @@
 // with errors that name the option and what was expected. Non-generic on purpose (STYLE.md 8.8).
 #pragma once
 
+#include <csignal>
 #include <map>
 #include <optional>
 #include <set>
@@ -39,6 +40,10 @@ class CommandLine {
 /// Writes `text` to the file at `path` (replacing it); throws std::runtime_error naming the file
 /// when it cannot be opened or written.
 void write_text_file(const std::string& path, const std::string& text);
+
+/// Installs a SIGINT handler that sets the returned flag (the driver stops after the current step
+/// or iteration and writes its outputs); a second Ctrl-C ends the program at once.
+const volatile std::sig_atomic_t* install_stop_on_sigint();
 
 /// Runs `body` and turns exceptions into a message on stderr and exit code 2 (bad input) or 1.
 int guarded_main(const char* program, int (*body)(int, char**), int argc, char** argv);

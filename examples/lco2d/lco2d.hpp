@@ -116,6 +116,7 @@ struct Lco2dResult {
   std::vector<LcoCycle> cycles;
   Real last_relative_change = 0;
   Index inner_total = 0, inner_max = 0, inner_capped = 0;
+  Index retried_steps = 0;  ///< steps taken again at a lower pseudo CFL after a non-physical iterate
   double wall_seconds = 0, seconds_per_step = 0;
   double checkpoint_seconds = 0;  ///< longest checkpoint write
   long long checkpoint_bytes = 0;

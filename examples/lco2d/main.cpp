@@ -19,16 +19,10 @@ namespace {
 constexpr const char* usage =
     "usage: lco2d [--case FILE.toml | --full] [--out DIR] [--restart CHECKPOINT] [--summary FILE.json] [--list-keys]\n"
     "  without --case: the quick built-in Case E (NLR 7301, M = 0.768, initial AoA 0.05 deg, alpha_0 = 0.75 deg)\n"
-    "  on a coarse 97 x 49 grid for a short record (about 20 minutes on 2 cores; not a converged LCO);\n"
+    "  on a coarse 97 x 49 grid to t = 30 (about 1.2 cycles, 10-20 minutes on 2 cores; not a converged LCO);\n"
     "  --full: the same case on the 193 x 97 grid until the LCO has converged (hours);\n"
     "  --out overrides output.directory; --restart continues from a checkpoint.bin of the same case;\n"
     "  --list-keys prints the case-file keys (docs/cases.md).";
-
-volatile std::sig_atomic_t g_stop = 0;
-extern "C" void on_sigint(int) {
-  g_stop = 1;
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the program at once
-}
 
 int run(int argc, char** argv) {
   const ex::CommandLine cl(argc, argv, {"case", "out", "restart"}, {"list-keys", "full"}, usage);
@@ -41,7 +35,7 @@ int run(int argc, char** argv) {
   if (cl.has("out")) cfg.directory = *cl.value("out");
 
   ex::LcoHooks hooks;
-  hooks.stop = &g_stop;
+  hooks.stop = ex::install_stop_on_sigint();
   hooks.message = [](const std::string& s) {
     fmt::print("{}\n", s);
     std::fflush(stdout);
@@ -52,7 +46,6 @@ int run(int argc, char** argv) {
                p.step, p.t, p.h_mm, p.alpha_deg, p.cl, p.cm, p.inner, p.seconds_per_step, p.eta_seconds / 60, p.lco);
     std::fflush(stdout);
   };
-  std::signal(SIGINT, on_sigint);
   fmt::print("case: {} ({})\n", cfg.label, cfg.source);
   if (cfg.source == "<built-in quick case>")
     fmt::print("note: the quick case runs Case E on a coarse {} x {} grid to t = {} only (a demonstration, not the "

@@ -19,12 +19,6 @@ constexpr const char* usage =
     "  without --case: the NLR 7301 at M = 0.768, alpha = -0.2 deg on the 193 x 97 O-grid (slip wall);\n"
     "  --out overrides output.directory; --list-keys prints the case-file keys (docs/cases.md).";
 
-volatile std::sig_atomic_t g_stop = 0;
-extern "C" void on_sigint(int) {
-  g_stop = 1;
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the program at once
-}
-
 int run(int argc, char** argv) {
   const ex::CommandLine cl(argc, argv, {"case", "out"}, {"list-keys"}, usage);
   if (cl.has("help")) return fmt::print("{}\n", usage), 0;
@@ -34,14 +28,13 @@ int run(int argc, char** argv) {
   if (cl.has("out")) cfg.directory = *cl.value("out");
 
   ex::AirfoilHooks hooks;
-  hooks.stop = &g_stop;
+  hooks.stop = ex::install_stop_on_sigint();
   hooks.message = [](const std::string& s) { fmt::print("{}\n", s); };
   hooks.progress = [](const ex::AirfoilProgress& p) {
     fmt::print("it {:7d}  res {:.3e} ({:5.2f} orders)  cl {:+.5f}  cd {:+.5f}  cm {:+.5f}  {:.2f} ms/it  eta {:.0f} s\n",
                p.iteration, p.residual, p.drop_orders, p.cl, p.cd, p.cm, 1e3 * p.seconds_per_iteration, p.eta_seconds);
     std::fflush(stdout);
   };
-  std::signal(SIGINT, on_sigint);
   fmt::print("case: {}\n", cfg.source);
   const ex::SteadyAirfoilResult r = ex::run_steady_airfoil(cfg, hooks);
 

@@ -1,14 +1,15 @@
 // The lco2d driver through its facade, on a coarse NLR 7301 grid (65 x 33 nodes): a run of 2N steps
 // and a run of N steps + restart from its checkpoint + N steps give identical histories and
 // identical final checkpoints (bit for bit); a stop request (Ctrl-C) ends the run after the
-// current step with a checkpoint that continues exactly too; a damaged or foreign checkpoint is
-// refused; bad case files name the key; docs/cases.md holds the driver's key table.
+// current step with a checkpoint that continues exactly too; a non-physical inner iterate retakes
+// the step at a lower pseudo CFL; a damaged or foreign checkpoint is refused; bad case files name the key; docs/cases.md holds the driver's key table.
 #include <catch2/catch.hpp>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "hilde/io/case_error.hpp"
 #include "lco2d/lco2d.hpp"
@@ -39,12 +40,13 @@ std::string write_case(const std::string& name, const std::string& text) {
   return p.string();
 }
 
-/// Case E's structure on a tiny grid, a large time step (so a few steps move the airfoil), loose
+/// Case E's structure on a coarse grid, a large time step (so a few steps move the airfoil) with
+/// pseudo CFL 100 (the default 1000 fails in the impulsive start at this dt on this grid), loose
 /// inner tolerance: a fast run that still exercises flow, structure, coupling and grid motion.
 ex::Lco2dConfig tiny_case(const std::string& out, Real t_end) {
   const std::string text = "[geometry]\ncoordinates = \"" + test_support::nlr7301_path() +
                            "\"\n[grid]\nni = 65\nnj = 33\nblocks = [2, 1]\n[structure]\ninitial_aoa_deg = 1.0\n"
-                           "[time]\ndt = 0.05\nmax_inner = 8\n[stop]\nt_end = " +
+                           "[time]\ndt = 0.05\nmax_inner = 8\ncfl = 100\ncfl_ramp = 10\n[stop]\nt_end = " +
                            std::to_string(t_end) + "\n[output]\nevery = 0\ncheckpoint_every = 3\nplots = false\n";
   auto c = ex::load_lco2d_case(write_case("tiny.toml", text));
   c.directory = (scratch() / out).string();
@@ -92,6 +94,24 @@ TEST_CASE("lco2d: a stop request leaves a checkpoint that continues exactly", "[
   const auto rest = ex::run_lco2d(tiny_case("stopped", 0.3), {}, ck);
   CHECK(rest.steps == 6);
   CHECK(slurp(scratch() / "whole2" / "history.csv") == slurp(scratch() / "stopped" / "history.csv"));
+}
+
+TEST_CASE("lco2d: a non-physical inner iterate retakes the step at a lower pseudo CFL", "[regression][lco2d]") {
+  // with the default pseudo CFL (1000 after a 6-iteration ramp) the first step of this case
+  // (dt = 0.05 on the coarse grid) goes non-physical near the leading edge in inner iteration 5
+  auto c = tiny_case("retry", 0.1);
+  c.cfl = 1000;
+  c.cfl_ramp = 6;
+  std::vector<std::string> lines;
+  ex::LcoHooks hooks;
+  hooks.message = [&](const std::string& m) { lines.push_back(m); };
+  const auto r = ex::run_lco2d(c, hooks);
+  CHECK(r.stop == "t_end");
+  CHECK(r.steps == 2);
+  CHECK(r.retried_steps >= 1);
+  bool warned = false;
+  for (const auto& m : lines) warned = warned || m.find("taking the step again with pseudo CFL") != std::string::npos;
+  CHECK(warned);
 }
 
 TEST_CASE("lco2d: foreign and damaged checkpoints are refused", "[regression][lco2d]") {

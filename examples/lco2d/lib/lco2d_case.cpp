@@ -183,11 +183,11 @@ Lco2dConfig quick_lco2d_config() {
   c.airfoil.ni = 97;
   c.airfoil.nj = 49;
   c.airfoil.blocks = {4, 1};
-  c.t_end = 60;
+  c.t_end = 30;
   c.checkpoint_every = 1000;
   c.directory = "lco2d_quick_out";
   c.source = "<built-in quick case>";
-  c.label = "Case E, quick (97 x 49 grid, t <= 60)";
+  c.label = "Case E, quick (97 x 49 grid, t <= 30)";
   return c;
 }
 
@@ -236,6 +236,7 @@ void add_lco2d_summary(io::Summary& s, const Lco2dConfig& cfg, const Lco2dResult
   s.set("inner_iterations_mean", r.steps > 0 ? static_cast<double>(r.inner_total) / static_cast<double>(r.steps) : 0.0);
   s.set("inner_iterations_max", static_cast<long long>(r.inner_max));
   s.set("inner_capped", static_cast<long long>(r.inner_capped));
+  s.set("retried_steps", static_cast<long long>(r.retried_steps));
   s.set("wall_seconds", r.wall_seconds);
   s.set("seconds_per_step", r.seconds_per_step);
   s.set("checkpoint_seconds_max", r.checkpoint_seconds);

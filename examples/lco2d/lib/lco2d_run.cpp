@@ -111,10 +111,10 @@ class Reader {
 
 /// What must agree between a checkpoint and the case that continues it.
 std::string fingerprint(const Lco2dConfig& c, Index cells) {
-  return fmt::format("cells={} mach={:.17g} re={:.17g} tinf={:.17g} scheme={} structure={} coupling={} dt={:.17g} "
+  return fmt::format("cells={} mach={:.17g} re={:.17g} tinf={:.17g} scheme={} structure={} dt={:.17g} "
                      "alpha0={:.17g} ea={:.17g} omega=({:.17g},{:.17g}) mu={:.17g} startup={}",
                      cells, c.airfoil.mach, c.airfoil.flow_reynolds, c.airfoil.t_inf, int(c.airfoil.scheme),
-                     structure_kind_key(c.structure), c.full_coupling, c.dt, c.alpha0_deg, c.elastic_axis,
+                     structure_kind_key(c.structure), c.dt, c.alpha0_deg, c.elastic_axis,
                      c.omega_alpha, c.omega_h, c.mu, c.startup_steps);
 }
 
@@ -432,18 +432,46 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
       coupling::StepReport rep;
       structure::Pose pose;
       solver::ForceCoefficients f;
-      if (phase == 1) {
-        rep = c_elastic.step(dto, io);
-        pose = elastic.pose();
-        f = c_elastic.forces();
-      } else if (phase == 0) {
-        rep = c_forced.step(dto, io);
-        pose = forced.pose();
-        f = c_forced.forces();
-      } else {
-        rep = c_rigid.step(dto, io);
-        pose = rigid.pose();
-        f = c_rigid.forces();
+      // a non-physical inner iterate (typically in the impulsive start) does not end the run at
+      // once: the step is taken again from its start with the pseudo CFL divided by 10, up to
+      // three times (a warning each time); the history of the run is the same as without it
+      const auto saved_flow = s.time_levels();
+      const auto saved_elastic = elastic.checkpoint();
+      solver::ImplicitOptions step_io = io;
+      for (int attempt = 0;; ++attempt) {
+        try {
+          if (phase == 1) {
+            rep = c_elastic.step(dto, step_io);
+            pose = elastic.pose();
+            f = c_elastic.forces();
+          } else if (phase == 0) {
+            rep = c_forced.step(dto, step_io);
+            pose = forced.pose();
+            f = c_forced.forces();
+          } else {
+            rep = c_rigid.step(dto, step_io);
+            pose = rigid.pose();
+            f = c_rigid.forces();
+          }
+          break;
+        } catch (const solver::NonPhysicalState& e) {
+          if (attempt == 3) throw;
+          s.restore(saved_flow);
+          if (phase == 1) {
+            elastic.restore(saved_elastic);
+            c_elastic.attach(false);
+          } else if (phase == 0) {
+            forced.start(s.physical_time());
+            c_forced.attach(false);
+          } else {
+            c_rigid.attach(false);
+          }
+          step_io.cfl = std::max(step_io.cfl / 10, 1e-3);
+          step_io.cfl_start = std::min(step_io.cfl_start, step_io.cfl);
+          ++r.retried_steps;
+          say(fmt::format("warning: step {}: {}; taking the step again with pseudo CFL {}", s.physical_steps() + 1,
+                          e.what(), step_io.cfl));
+        }
       }
       LcoHistoryRow row;
       row.step = s.physical_steps();

@@ -794,7 +794,6 @@ class MultiBlockSolver {
       for (int l = 0; l < local_blocks(); ++l) {
         const auto ls = std::size_t(l);
         const int b = m_part.global_id(l);
-        const auto& g = m_grid.blocks[std::size_t(b)];
         const auto& sides = m_grid.sides[std::size_t(b)];
         Field& x = c[ls];
         for (int a = 0; a < D; ++a)
@@ -816,15 +815,7 @@ class MultiBlockSolver {
               mirror[a] = low ? m - 1 : x.cells(a) - m;
               node[a] = low ? 0 : x.cells(a);
               // the boundary face through its nodes' mean, normal from the metrics
-              Vector xf = Vector::Zero();
-              for (int k = 0; k < (1 << (D - 1)); ++k) {
-                CellIndex n = node;
-                int bit = 0;
-                for (int t = 0; t < D; ++t)
-                  if (t != a) n[t] += (k >> bit++) & 1;
-                xf += g.node(n);
-              }
-              xf /= Real(1 << (D - 1));
+              const Vector xf = m_geometry[ls].face_centre(a, node);
               const Vector nf = m_geometry[ls].face(a, node).normal.normalized();
               const Vector xm = Eigen::Map<const Vector>(x.cell(mirror));
               Eigen::Map<Vector>(x.cell(i)) = xm - 2.0 * (xm - xf).dot(nf) * nf;
