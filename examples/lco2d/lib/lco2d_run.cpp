@@ -298,7 +298,9 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
     char magic[16];
     for (char& ch : magic) ch = in.get<char>("magic");
     if (std::memcmp(magic, ck_magic, 16) != 0) in.fail("not an lco2d checkpoint (wrong magic)");
-    const std::string f = in.get_string("fingerprint");
+    std::string f = in.get_string("fingerprint");
+    // checkpoints of the first version recorded the coupling, which may now change on restart
+    if (const auto at = f.find(" coupling="); at != std::string::npos) f.erase(at, f.find(' ', at + 1) - at);
     if (f != fp) in.fail("written for another case:\n  checkpoint: " + f + "\n  this case:  " + fp);
     phase = in.get<int>("phase");
     auto levels = s.time_levels();
@@ -435,7 +437,6 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
       // a non-physical inner iterate (typically in the impulsive start) does not end the run at
       // once: the step is taken again from its start with the pseudo CFL divided by 10, up to
       // three times (a warning each time); the history of the run is the same as without it
-      const auto saved_flow = s.time_levels();
       const auto saved_elastic = elastic.checkpoint();
       solver::ImplicitOptions step_io = io;
       for (int attempt = 0;; ++attempt) {
@@ -456,7 +457,7 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
           break;
         } catch (const solver::NonPhysicalState& e) {
           if (attempt == 3) throw;
-          s.restore(saved_flow);
+          s.abandon_physical_step();
           if (phase == 1) {
             elastic.restore(saved_elastic);
             c_elastic.attach(false);

@@ -353,6 +353,13 @@ class MultiBlockSolver {
     require(m_in_step, "MultiBlockSolver::inner_iteration: call begin_physical_step first");
     return implicit_iteration(io, io.cfl_at(m), true);
   }
+  /// Gives up the current physical step: the state goes back to level n (which a step never
+  /// changes), so the step can be begun again (e.g. at a lower pseudo CFL after NonPhysicalState).
+  void abandon_physical_step() {
+    require(m_in_step && !m_qn.empty(), "MultiBlockSolver::abandon_physical_step: no physical step begun");
+    m_u = m_qn;
+    m_in_step = false;
+  }
   /// Ends the current physical step: the state becomes level n+1, the time advances.
   void end_physical_step() {
     require(m_in_step, "MultiBlockSolver::end_physical_step: no physical step begun");
