@@ -180,14 +180,14 @@ Lco2dConfig default_lco2d_config() {
 
 Lco2dConfig quick_lco2d_config() {
   Lco2dConfig c = default_lco2d_config();
-  c.airfoil.ni = 97;
-  c.airfoil.nj = 49;
-  c.airfoil.blocks = {4, 1};
-  c.t_end = 30;
+  c.airfoil.ni = 65;
+  c.airfoil.nj = 33;
+  c.airfoil.blocks = {2, 1};
+  c.t_end = 40;
   c.checkpoint_every = 1000;
   c.directory = "lco2d_quick_out";
   c.source = "<built-in quick case>";
-  c.label = "Case E, quick (97 x 49 grid, t <= 30)";
+  c.label = "Case E, quick (65 x 33 grid, t <= 40)";
   return c;
 }
 
