@@ -291,6 +291,19 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
               : cfg.startup_steps > 0                      ? 0
                                                            : 1;
 
+  // the structure of the current phase at a state between steps (the elastic one from `ck`, the
+  // others from the flow's time), the grid placed at its pose, the loads taken there
+  auto resume = [&](const PitchPlunge2Dof::Checkpoint& ck) {
+    if (phase == 1) {
+      elastic.restore(ck);
+      c_elastic.attach(false);
+    } else if (phase == 0) {
+      forced.start(s.physical_time());
+      c_forced.attach(false);
+    } else {
+      c_rigid.attach(false);
+    }
+  };
   std::vector<LcoHistoryRow> rows;
   const std::string fp = fingerprint(cfg, r.cells);
   if (!restart.empty()) {
@@ -323,15 +336,7 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
     rows = get_rows(in);
     for (char& ch : magic) ch = in.get<char>("end marker");
     if (std::memcmp(magic, ck_magic, 16) != 0) in.fail("no end marker: the file is damaged");
-    if (phase == 1) {
-      elastic.restore(ck);
-      c_elastic.attach(false);
-    } else if (phase == 0) {
-      forced.start(s.physical_time());
-      c_forced.attach(false);
-    } else {
-      c_rigid.attach(true);
-    }
+    resume(ck);
     say(fmt::format("restarted from {} at step {}, t = {:.4f}", restart, s.physical_steps(), s.physical_time()));
   } else {
     if (phase == 1) c_elastic.start(0);
@@ -458,15 +463,7 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
         } catch (const solver::NonPhysicalState& e) {
           if (attempt == 3) throw;
           s.abandon_physical_step();
-          if (phase == 1) {
-            elastic.restore(saved_elastic);
-            c_elastic.attach(false);
-          } else if (phase == 0) {
-            forced.start(s.physical_time());
-            c_forced.attach(false);
-          } else {
-            c_rigid.attach(false);
-          }
+          resume(saved_elastic);
           step_io.cfl = std::max(step_io.cfl / 10, 1e-3);
           step_io.cfl_start = std::min(step_io.cfl_start, step_io.cfl);
           ++r.retried_steps;
