@@ -183,11 +183,11 @@ Lco2dConfig quick_lco2d_config() {
   c.airfoil.ni = 65;
   c.airfoil.nj = 33;
   c.airfoil.blocks = {2, 1};
-  c.t_end = 40;
+  c.t_end = 50;
   c.checkpoint_every = 1000;
   c.directory = "lco2d_quick_out";
   c.source = "<built-in quick case>";
-  c.label = "Case E, quick (65 x 33 grid, t <= 40)";
+  c.label = "Case E, quick (65 x 33 grid, t <= 50)";
   return c;
 }
 
