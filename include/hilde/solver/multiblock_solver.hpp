@@ -178,9 +178,32 @@ class MultiBlockSolver {
     return n;
   }
 
+  // --- source term -----------------------------------------------------------------------------
+  /// A fixed volume source S added to the residual: k = dQ/dt += S in every residual() call, so
+  /// it enters every explicit and implicit iteration (the implicit left-hand side does not see
+  /// it: S must not depend on the state). One field per local block (state()[l]'s block), n_vars
+  /// per cell, per unit volume (the cell average of the source); ghosts are ignored. An empty
+  /// State removes the source (residuals bit for bit as without one). Throws
+  /// std::invalid_argument when the blocks, cells or variables do not match the local blocks.
+  /// Used for manufactured solutions (tests/convergence/test_mms_steady.cpp).
+  void set_source(State s) {
+    if (!s.empty()) {
+      require(s.size() == m_u.size(), "MultiBlockSolver::set_source: " + std::to_string(s.size()) +
+                                          " fields for " + std::to_string(m_u.size()) + " local blocks");
+      for (std::size_t l = 0; l < s.size(); ++l)
+        require(s[l].cells() == m_u[l].cells() && s[l].n_vars() == n_vars,
+                "MultiBlockSolver::set_source: the field of local block " + std::to_string(l) +
+                    " does not match its cells or has not n_vars variables per cell");
+    }
+    m_source = std::move(s);
+  }
+  /// The source set by set_source (empty: none).
+  [[nodiscard]] const State& source() const { return m_source; }
+
   // --- residual -------------------------------------------------------------------------------
-  /// Fills halos and boundary ghosts of u (the local blocks), then k = du/dt (inviscid), block by
-  /// block. Collective when blocks have neighbours on other ranks.
+  /// Fills halos and boundary ghosts of u (the local blocks), then k = du/dt (inviscid, viscous,
+  /// turbulence sources, then the set_source term), block by block. Collective when blocks have
+  /// neighbours on other ranks.
   void residual(State& u, State& k) {
     const auto t0 = std::chrono::steady_clock::now();
     m_halo(u, m_comm);
@@ -211,6 +234,14 @@ class MultiBlockSolver {
         m_viscous.ops[ls].add(u[ls], kb, m_viscous.metrics[ls], &m_viscous.mu_t[ls]);
       } else if constexpr (P::viscous) {
         m_viscous.ops[ls].add(u[ls], kb, m_viscous.metrics[ls]);
+      }
+      if (!m_source.empty()) {
+        const Field& sb = m_source[ls];
+        for_each_cell<D>(kb.cells(), [&](const CellIndex& i) {
+          Real* r = kb.cell(i);
+          const Real* q = sb.cell(i);
+          for (int v = 0; v < n_vars; ++v) r[v] += q[v];
+        });
       }
     });
     const auto t2 = std::chrono::steady_clock::now();
@@ -1027,6 +1058,7 @@ class MultiBlockSolver {
   HaloExchange<D, C> m_halo;
   BoundaryKernels<D, S> m_kernels;
   State m_u, m_last_good;
+  State m_source;  ///< set_source: per local block, per unit volume (empty: none)
   std::vector<Field> m_dt;
   std::array<State, 3> m_work;
   // implicit and dual-time state

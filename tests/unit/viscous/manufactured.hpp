@@ -94,10 +94,12 @@ Eigen::Matrix<Real, D + 2, 1> manufactured_state(const Eigen::Matrix<Real, D, 1>
   return gas::IdealGas<D>(fp.gamma).to_conserved(w);
 }
 
-/// Exact div F_v of the manufactured fields at x (components: mass 0, momentum, energy), with
-/// the same physics as viscous::viscous_flux but written independently, on nested duals.
-template <int D>
-Eigen::Matrix<Real, D + 2, 1> exact_viscous_divergence(const Eigen::Matrix<Real, D, 1>& xp, const FlowParameters& fp) {
+/// Exact div F_v at x (components: mass 0, momentum, energy) of the primitive fields
+/// `fields(x)` (a generic callable: std::array<T, D> -> Fields<D, T> for any scalar T, nested duals
+/// included), with the same physics as viscous::viscous_flux but written independently.
+template <int D, class Fn>
+Eigen::Matrix<Real, D + 2, 1> exact_viscous_divergence(const Eigen::Matrix<Real, D, 1>& xp, const FlowParameters& fp,
+                                                       Fn&& fields) {
   using I = Dual<Real, D>;  // value + gradient
   using O = Dual<I, D>;     // (value + gradient) + gradient: second derivatives
   std::array<O, D> x;
@@ -105,7 +107,7 @@ Eigen::Matrix<Real, D + 2, 1> exact_viscous_divergence(const Eigen::Matrix<Real,
     x[a].v = I::variable(xp[a], a);
     x[a].d[a] = I(1.0);
   }
-  const auto f = manufactured<D>(x, fp);
+  const Fields<D, O> f = fields(x);
   const O t = fp.gamma * fp.mach * fp.mach * f.p / f.rho;
   O mu_o;
   if (fp.sutherland) {
@@ -138,6 +140,12 @@ Eigen::Matrix<Real, D + 2, 1> exact_viscous_divergence(const Eigen::Matrix<Real,
     r[D + 1] += energy.d[j];
   }
   return r;
+}
+
+/// Exact div F_v of the manufactured fields (manufactured()) at x.
+template <int D>
+Eigen::Matrix<Real, D + 2, 1> exact_viscous_divergence(const Eigen::Matrix<Real, D, 1>& xp, const FlowParameters& fp) {
+  return exact_viscous_divergence<D>(xp, fp, [&](const auto& x) { return manufactured<D>(x, fp); });
 }
 
 /// Cell centres x((i + 1/2)/n) of an n^D block of the unit square/cube under curved_mapping,
