@@ -40,6 +40,12 @@ struct Lco2dConfig {
   // optional forced start-up (FASIP): alpha = alpha_0 + A sin(k t), h = 0 for that many steps
   Index startup_steps = 0;
   Real startup_amplitude_deg = 1, startup_omega = 0.2;
+  // initial field: the uniform free stream (the paper's Tables 2-4) or a converged steady state at
+  // the initial pose (grid at rest), iterated in pseudo time before the physical time starts
+  bool steady_start = false;
+  Index steady_max_iterations = 5000;
+  Real steady_drop_orders = 8, steady_cfl = 50;
+  Index steady_cfl_ramp = 100;
   // prescribed harmonic motion (structure.model = "prescribed")
   Real pitch_mean_deg = 0, pitch_amplitude_deg = 0, pitch_phase_deg = 0;
   Real plunge_mean = 0, plunge_amplitude = 0, plunge_phase_deg = 0;
@@ -117,6 +123,10 @@ struct Lco2dResult {
   Real last_relative_change = 0;
   Index inner_total = 0, inner_max = 0, inner_capped = 0;
   Index retried_steps = 0;  ///< steps taken again at a lower pseudo CFL after a non-physical iterate
+  // the steady start (startup.field = "steady"; zero otherwise and on a restart)
+  Index steady_iterations = 0;
+  Real steady_drop = 0, steady_cl = 0, steady_cm = 0;
+  double steady_seconds = 0;
   double wall_seconds = 0, seconds_per_step = 0;
   double checkpoint_seconds = 0;  ///< longest checkpoint write
   long long checkpoint_bytes = 0;

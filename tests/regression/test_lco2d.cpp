@@ -2,7 +2,8 @@
 // and a run of N steps + restart from its checkpoint + N steps give identical histories and
 // identical final checkpoints (bit for bit); a stop request (Ctrl-C) ends the run after the
 // current step with a checkpoint that continues exactly too; a non-physical inner iterate retakes
-// the step at a lower pseudo CFL; a damaged or foreign checkpoint is refused; bad case files name the key; docs/cases.md holds the driver's key table.
+// the step at a lower pseudo CFL; a steady start keeps the steady loads and its checkpoint
+// continues without it; a damaged or foreign checkpoint is refused; bad case files name the key; docs/cases.md holds the driver's key table.
 #include <catch2/catch.hpp>
 #include <csignal>
 #include <filesystem>
@@ -114,6 +115,52 @@ TEST_CASE("lco2d: a non-physical inner iterate retakes the step at a lower pseud
   CHECK(warned);
 }
 
+TEST_CASE("lco2d: the steady start begins the physical time from a converged steady state", "[regression][lco2d]") {
+  // a rigid airfoil: after a converged steady start the physical steps keep the steady loads; from
+  // the uniform start they do not (the impulsive start)
+  auto rigid = [](const std::string& out, bool steady, Real t_end) {
+    auto c = tiny_case(out, t_end);
+    c.structure = ex::StructureKind::rigid;
+    c.initial_aoa_deg = 0.5;
+    c.steady_start = steady;
+    c.steady_drop_orders = 6;
+    c.checkpoint_every = 0;
+    return c;
+  };
+  const auto u = ex::run_lco2d(rigid("st_uniform", false, 0.1));
+  const auto a = ex::run_lco2d(rigid("st_whole", true, 0.2));
+  REQUIRE(a.stop == "t_end");
+  CHECK(a.steady_drop >= 6.0);
+  CHECK(a.steady_iterations > 100);
+  CHECK(a.steady_cl > 0.2);  // the NLR 7301 at 0.5 deg, M = 0.768 (0.25 at 0 deg on this grid)
+  CHECK(u.steady_iterations == 0);
+  auto first_cl = [](const std::filesystem::path& history) {
+    std::istringstream in(slurp(history));
+    std::string line;
+    std::getline(in, line);  // header
+    std::getline(in, line);  // step 1: step,t,h,h_mm,alpha_deg,cl,...
+    std::istringstream row(line);
+    std::string cell;
+    for (int k = 0; k < 6; ++k) std::getline(row, cell, ',');
+    return std::stod(cell);
+  };
+  const Real cl_steady_run = first_cl(scratch() / "st_whole" / "history.csv");
+  const Real cl_uniform_run = first_cl(scratch() / "st_uniform" / "history.csv");
+  CHECK(std::abs(cl_steady_run - a.steady_cl) < 1e-3);
+  CHECK(std::abs(cl_uniform_run - a.steady_cl) > 0.05);
+  // the checkpoint at step 0 holds the steady field: a restart does not iterate it again
+  const auto b1 = ex::run_lco2d(rigid("st_split", true, 0.1));
+  REQUIRE(b1.steps == 2);
+  const auto b2 = ex::run_lco2d(rigid("st_split", true, 0.2), {}, (scratch() / "st_split" / "checkpoint.bin").string());
+  CHECK(b2.steady_iterations == 0);
+  CHECK(slurp(scratch() / "st_split" / "history.csv") == slurp(scratch() / "st_whole" / "history.csv"));
+  // a case with another steady start does not continue from it
+  auto other = rigid("st_other", true, 0.2);
+  other.steady_drop_orders = 7;
+  CHECK_THROWS_WITH(ex::run_lco2d(other, {}, (scratch() / "st_split" / "checkpoint.bin").string()),
+                    Catch::Contains("written for another case"));
+}
+
 TEST_CASE("lco2d: foreign and damaged checkpoints are refused", "[regression][lco2d]") {
   (void)ex::run_lco2d(tiny_case("ck", 0.1));
   const auto ck = scratch() / "ck" / "checkpoint.bin";
@@ -146,6 +193,8 @@ TEST_CASE("lco2d: bad case files name the key", "[regression][lco2d][case]") {
   CHECK(error_of("[stop]\nlco_cycle = 3\n").key() == "stop.lco_cycle");  // unknown key (typo)
   CHECK(error_of("[structure]\nx_alpha = 0.5\n").key() == "structure.x_alpha");
   CHECK(error_of("[motion]\nomega = 0.3\n").key() == "motion.omega");  // not with the 2-DOF structure
+  CHECK(error_of("[startup]\nsteady_cfl = 20\n").key() == "startup.steady_cfl");  // not with the uniform start
+  CHECK(error_of("[startup]\nfield = \"converged\"\n").key() == "startup.field");
 }
 
 TEST_CASE("lco2d: docs/cases.md holds the driver's key table", "[regression][lco2d][case]") {

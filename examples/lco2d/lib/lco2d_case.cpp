@@ -71,8 +71,8 @@ Lco2dConfig read_lco2d_case(io::CaseFile& cf) {
   c.alpha0_deg = cf.real("structure.alpha0_deg", io::Range::closed(-20, 20), 0.75,
                          "alpha_0, the wind-off pitch angle (the springs' neutral position) [deg]");
   c.initial_aoa_deg = cf.real("structure.initial_aoa_deg", io::Range::closed(-20, 20), 0.05,
-                              "pitch angle at t = 0 (the 'initial AoA' of the paper's Tables 2-3); the flow starts "
-                              "as the uniform free stream along +x [deg]");
+                              "pitch angle at t = 0 (the 'initial AoA' of the paper's Tables 2-3); the free stream "
+                              "is along +x, the initial field is set by startup.field [deg]");
   c.initial_h = cf.real("structure.initial_h", io::Range::closed(-1, 1), 0.0, "plunge at t = 0, positive up [chord]");
   c.full_coupling = cf.string_choice("structure.coupling", {"full", "loose"}, "full",
                                      "full: the structure inside every pseudo iteration (the paper's); loose: once "
@@ -98,6 +98,25 @@ Lco2dConfig read_lco2d_case(io::CaseFile& cf) {
                             "circular frequency of the forced start-up [U/c]");
   if (c.startup_steps > 0 && c.structure != StructureKind::pitch_plunge)
     cf.fail("startup.steps", "a forced start-up applies to structure.model = \"2dof\" only");
+  c.steady_start = cf.string_choice("startup.field", {"uniform", "steady"}, "uniform",
+                                    "initial field: uniform = the free stream everywhere (the paper's Tables 2-4); "
+                                    "steady = a steady state at the initial pose (grid at rest) converged in pseudo "
+                                    "time first (the paper's section 6 remark; a periodic start for forced motion) [-]") ==
+                   "steady";
+  c.steady_max_iterations =
+      cf.integer("startup.steady_max_iterations", io::IntRange::closed(1, 10000000), 5000,
+                 "startup.field = \"steady\": at most this many implicit pseudo iterations (local time steps) [-]");
+  c.steady_drop_orders = cf.real("startup.steady_drop_orders", io::Range{.low = 0, .high = 16, .open_low = true}, 8.0,
+                                 "startup.field = \"steady\": converged when the RMS density residual fell this many "
+                                 "orders below the first iteration's [-]");
+  c.steady_cfl = cf.real("startup.steady_cfl", io::Range{.low = 0, .high = 1e8, .open_low = true}, 50.0,
+                         "startup.field = \"steady\": CFL after the ramp (from 1) [-]");
+  c.steady_cfl_ramp = cf.integer("startup.steady_cfl_ramp", io::IntRange::closed(0, 1000000), 100,
+                                 "startup.field = \"steady\": iterations of the geometric CFL ramp [-]");
+  if (!c.steady_start)
+    for (const char* k : {"startup.steady_max_iterations", "startup.steady_drop_orders", "startup.steady_cfl",
+                          "startup.steady_cfl_ramp"})
+      if (cf.present(k)) cf.fail(k, "applies to startup.field = \"steady\" only");
   // [motion]
   c.pitch_mean_deg = cf.real("motion.pitch_mean_deg", io::Range::closed(-20, 20), 0.0,
                              "prescribed motion: mean pitch angle [deg]");
@@ -237,6 +256,14 @@ void add_lco2d_summary(io::Summary& s, const Lco2dConfig& cfg, const Lco2dResult
   s.set("inner_iterations_max", static_cast<long long>(r.inner_max));
   s.set("inner_capped", static_cast<long long>(r.inner_capped));
   s.set("retried_steps", static_cast<long long>(r.retried_steps));
+  s.set("initial_field", cfg.steady_start ? "steady" : "uniform");
+  if (cfg.steady_start) {
+    s.set("steady_iterations", static_cast<long long>(r.steady_iterations));
+    s.set("steady_drop_orders", r.steady_drop);
+    s.set("steady_cl", r.steady_cl);
+    s.set("steady_cm", r.steady_cm);
+    s.set("steady_seconds", r.steady_seconds);
+  }
   s.set("wall_seconds", r.wall_seconds);
   s.set("seconds_per_step", r.seconds_per_step);
   s.set("checkpoint_seconds_max", r.checkpoint_seconds);

@@ -115,7 +115,10 @@ std::string fingerprint(const Lco2dConfig& c, Index cells) {
                      "alpha0={:.17g} ea={:.17g} omega=({:.17g},{:.17g}) mu={:.17g} startup={}",
                      cells, c.airfoil.mach, c.airfoil.flow_reynolds, c.airfoil.t_inf, int(c.airfoil.scheme),
                      structure_kind_key(c.structure), c.dt, c.alpha0_deg, c.elastic_axis,
-                     c.omega_alpha, c.omega_h, c.mu, c.startup_steps);
+                     c.omega_alpha, c.omega_h, c.mu, c.startup_steps) +
+         (c.steady_start ? fmt::format(" start=steady({},{:.17g},{:.17g},{})", c.steady_max_iterations,
+                                       c.steady_drop_orders, c.steady_cfl, c.steady_cfl_ramp)
+                         : std::string());
 }
 
 void put_state(Writer& w, const std::vector<solver::BlockField<2>>& st) {
@@ -375,6 +378,66 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
     r.checkpoint_seconds = std::max(r.checkpoint_seconds, std::chrono::duration<double>(clock::now() - t0).count());
     r.checkpoint_bytes = static_cast<long long>(std::filesystem::file_size(path));
   };
+
+  // the steady start: pseudo iterations of the steady equations at the initial pose with the grid
+  // at rest (the pose's rates taken out), then the physical time starts from the converged field;
+  // a checkpoint at step 0 keeps it (a restart does not repeat it)
+  if (restart.empty() && cfg.steady_start) {
+    const auto t0 = clock::now();
+    structure::Pose still = phase == 1 ? elastic.pose() : phase == 0 ? forced.pose() : rigid.pose();
+    still.h_dot = 0;
+    still.alpha_dot = 0;
+    s.set_motion(c_rigid.motion_of(still));
+    solver::ImplicitOptions so;
+    so.cfl = cfg.steady_cfl;
+    so.cfl_start = std::min<Real>(1, cfg.steady_cfl);
+    so.cfl_ramp = cfg.steady_cfl_ramp;
+    Real first = 0, res = 0;
+    Index it = 0;
+    say(fmt::format("steady start at alpha = {:.4f} deg, h = {:.5f} c: at most {} pseudo iterations, {} orders",
+                    still.alpha / deg, still.h, cfg.steady_max_iterations, cfg.steady_drop_orders));
+    while (it < cfg.steady_max_iterations) {
+      if (hooks.stop != nullptr && *hooks.stop != 0)
+        throw std::runtime_error(fmt::format("interrupted (SIGINT) in the steady start after {} iterations; no "
+                                             "checkpoint written (a new run starts it again)",
+                                             it));
+      try {
+        res = s.implicit_pseudo_step(so).l2;
+      } catch (const solver::NonPhysicalState& e) {
+        throw std::runtime_error(fmt::format("the steady start failed in iteration {} (try a lower "
+                                             "startup.steady_cfl): {}",
+                                             it + 1, e.what()));
+      }
+      ++it;
+      if (it == 1) first = res;
+      if (!std::isfinite(res))
+        throw std::runtime_error(fmt::format("the steady start failed: residual not finite in iteration {}", it));
+      if (res <= first * std::pow(10.0, -cfg.steady_drop_orders)) break;
+      if (cfg.every > 0 && it % (10 * cfg.every) == 0) {
+        const auto f = s.forces(pb.chord, s.motion().pivot_position()[0], s.motion().pivot_position()[1]);
+        say(fmt::format("steady start: iteration {:6d}  residual {:.3e} ({:.2f} orders)  cl {:+.5f}  cm {:+.5f}", it,
+                        res, std::log10(first / res), f.cl, f.cm));
+      }
+    }
+    r.steady_iterations = it;
+    r.steady_drop = std::log10(first / res);
+    {
+      const auto f = s.forces(pb.chord, s.motion().pivot_position()[0], s.motion().pivot_position()[1]);
+      r.steady_cl = f.cl;
+      r.steady_cm = f.cm;
+    }
+    r.steady_seconds = std::chrono::duration<double>(clock::now() - t0).count();
+    say(fmt::format("{} after {} iterations ({:.2f} orders, {:.1f} s): cl = {:.5f}, cm = {:.5f}",
+                    r.steady_drop >= cfg.steady_drop_orders
+                        ? "steady start converged"
+                        : "warning: steady start NOT converged (startup.steady_max_iterations reached)",
+                    r.steady_iterations, r.steady_drop, r.steady_seconds, r.steady_cl, r.steady_cm));
+    // the physical time from here (the structure and the motion's rates from their start)
+    if (phase == 1) c_elastic.start(0);
+    if (phase == 0) c_forced.start(0);
+    if (phase == 2) c_rigid.start(0);
+    write_checkpoint();
+  }
 
   // history: rewritten from the rows so far, then one line per step (flushed: a crash keeps it)
   const std::string history_path = (dir / "history.csv").string();
