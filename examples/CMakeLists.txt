@@ -3,7 +3,10 @@
 file(GLOB HILDE_EXAMPLE_LIB_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*/lib/*.cpp)
 add_library(hilde_examples_lib STATIC ${HILDE_EXAMPLE_LIB_SOURCES} common/cli.cpp)
-target_link_libraries(hilde_examples_lib PUBLIC hilde::hilde)
+# hilde::openmp: the blocks of a grid go to OpenMP threads (OMP_NUM_THREADS; serial without
+# OpenMP); the results do not depend on the thread count (docs/parallel.md, tested in
+# tests/regression/test_lco2d.cpp)
+target_link_libraries(hilde_examples_lib PUBLIC hilde::openmp)
 if(TARGET hilde::toml)  # steady_airfoil reads TOML case files (io/case_file.hpp)
   target_link_libraries(hilde_examples_lib PUBLIC hilde::toml)
 endif()

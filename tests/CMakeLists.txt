@@ -7,12 +7,14 @@ target_link_libraries(hilde_catch_main PUBLIC Catch2::Catch2)
 hilde_target_options(hilde_catch_main)
 
 # hilde_add_test_executable(name label sources...)
+# The tests run one thread each (OMP_NUM_THREADS=1: ctest runs them side by side, and spinning
+# OpenMP threads of oversubscribed tests are slow); a test that wants threads sets them itself.
 function(hilde_add_test_executable name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE hilde::hilde hilde_catch_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   hilde_target_options(${name})
-  catch_discover_tests(${name} TEST_PREFIX "${label}:" PROPERTIES LABELS ${label})
+  catch_discover_tests(${name} TEST_PREFIX "${label}:" PROPERTIES LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1)
 endfunction()
 
 file(GLOB_RECURSE HILDE_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)

@@ -1,6 +1,6 @@
 // The lco2d driver through its facade, on a coarse NLR 7301 grid (65 x 33 nodes): a run of 2N steps
 // and a run of N steps + restart from its checkpoint + N steps give identical histories and
-// identical final checkpoints (bit for bit); a stop request (Ctrl-C) ends the run after the
+// identical final checkpoints (bit for bit), on 1 and on 2 OpenMP threads alike; a stop request (Ctrl-C) ends the run after the
 // current step with a checkpoint that continues exactly too; a non-physical inner iterate retakes
 // the step at a lower pseudo CFL; a steady start keeps the steady loads and its checkpoint
 // continues without it; a damaged or foreign checkpoint is refused; bad case files name the key; docs/cases.md holds the driver's key table.
@@ -11,6 +11,10 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#if defined(HILDE_USE_OPENMP) && defined(_OPENMP)
+#include <omp.h>
+#endif
 
 #include "hilde/io/case_error.hpp"
 #include "lco2d/lco2d.hpp"
@@ -72,6 +76,25 @@ TEST_CASE("lco2d: N steps + restart + N steps == 2N steps, bit for bit", "[regre
   // the airfoil did move: the check above compares a real motion
   CHECK(h_whole.size() > 8 * 60);
   CHECK(whole.inner_total > 8);
+}
+
+TEST_CASE("lco2d: the same run on 1 and 2 OpenMP threads, bit for bit", "[regression][lco2d]") {
+#if defined(HILDE_USE_OPENMP) && defined(_OPENMP)
+  // the tiny case has 2 blocks: with 2 threads they are iterated side by side (their line
+  // Gauss-Seidel sweeps exchange dQ through the halo only, so no result may change)
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const auto one = ex::run_lco2d(tiny_case("threads1", 0.2));
+  omp_set_num_threads(2);
+  const auto two = ex::run_lco2d(tiny_case("threads2", 0.2));
+  omp_set_num_threads(before);
+  REQUIRE(one.steps == 4);
+  REQUIRE(two.steps == 4);
+  CHECK(slurp(scratch() / "threads1" / "history.csv") == slurp(scratch() / "threads2" / "history.csv"));
+  CHECK(slurp(scratch() / "threads1" / "checkpoint.bin") == slurp(scratch() / "threads2" / "checkpoint.bin"));
+#else
+  WARN("built without OpenMP: one thread only, nothing to compare");
+#endif
 }
 
 TEST_CASE("lco2d: a stop request leaves a checkpoint that continues exactly", "[regression][lco2d]") {
