@@ -3,8 +3,9 @@
 and c_m loops (vs alpha) over the last period of each run, plotted together, and each run's
 difference from a reference run (the last one given, normally the finest) printed: the largest
 |c_l - c_l,ref| and |c_m - c_m,ref| over the last period, compared at the same times (the reference
-interpolated linearly in time), plus the mean, amplitude and phase lag of the first harmonic of c_l
-and c_m relative to alpha.
+interpolated linearly in time), the mean, amplitude and phase lag of the first harmonic of c_l
+and c_m relative to alpha, and how periodic each run is: the largest change of c_l and c_m from the
+period before ("per. dcl", "per. dcm"; nan when the record is shorter than two periods).
 
   /usr/bin/python3 docs/plots/plot_forced.py --omega 0.5 --out docs/img/forced_dt \\
       --run "dt 0.02" runs/fp_65_0.02/history.csv --run "dt 0.01" runs/fp_65_0.01/history.csv ...
@@ -55,12 +56,13 @@ def main():
     ap.add_argument("--title", default="forced pitching")
     args = ap.parse_args()
     labels = [lab for lab, _ in args.run]
-    runs = [last_period(read(p), args.omega) for _, p in args.run]
+    full = [read(p) for _, p in args.run]
+    runs = [last_period(h, args.omega) for h in full]
     ref, t0, t1 = runs[-1]
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     print(f"{'run':>22s} {'max|dcl|':>10s} {'max|dcm|':>10s} {'cl mean':>9s} {'cl amp':>9s} {'cl phase':>9s}"
-          f" {'cm mean':>9s} {'cm amp':>9s} {'cm phase':>9s}")
-    for (h, a, b), lab in zip(runs, labels):
+          f" {'cm mean':>9s} {'cm amp':>9s} {'cm phase':>9s} {'per. dcl':>9s} {'per. dcm':>9s}")
+    for (h, a, b), lab, whole in zip(runs, labels, full):
         axes[0].plot(h["alpha_deg"], h["cl"], label=lab)
         axes[1].plot(h["alpha_deg"], h["cm"], label=lab)
         # compare on the common window at this run's times
@@ -70,8 +72,15 @@ def main():
         hl = harmonic(h["t"], h["cl"], args.omega)
         hm = harmonic(h["t"], h["cm"], args.omega)
         ha = harmonic(h["t"], h["alpha_deg"], args.omega)
+        # periodicity: the last period against the one before (the same run, one period earlier)
+        period = 2 * math.pi / args.omega
+        if whole["t"][0] <= a - period + 1e-9:
+            pcl = np.max(np.abs(h["cl"] - np.interp(h["t"] - period, whole["t"], whole["cl"])))
+            pcm = np.max(np.abs(h["cm"] - np.interp(h["t"] - period, whole["t"], whole["cm"])))
+        else:
+            pcl = pcm = float("nan")
         print(f"{lab:>22s} {dcl:10.2e} {dcm:10.2e} {hl[0]:9.5f} {hl[1]:9.5f} {hl[2] - ha[2]:9.2f}"
-              f" {hm[0]:9.5f} {hm[1]:9.5f} {hm[2] - ha[2]:9.2f}")
+              f" {hm[0]:9.5f} {hm[1]:9.5f} {hm[2] - ha[2]:9.2f} {pcl:9.2e} {pcm:9.2e}")
     for ax, name in zip(axes, ("c_l", "c_m")):
         ax.set_xlabel("alpha (deg)")
         ax.set_ylabel(name)

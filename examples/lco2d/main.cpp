@@ -19,7 +19,7 @@ namespace {
 constexpr const char* usage =
     "usage: lco2d [--case FILE.toml | --full] [--out DIR] [--restart CHECKPOINT] [--summary FILE.json] [--list-keys]\n"
     "  without --case: the quick built-in Case E (NLR 7301, M = 0.768, initial AoA 0.05 deg, alpha_0 = 0.75 deg)\n"
-    "  on a coarse 65 x 33 grid to t = 50 (about 2.5 pitch swings, about 10 minutes on 2 cores; not a converged LCO);\n"
+    "  on a coarse 65 x 33 grid to t = 50 (about 2.5 pitch swings, about 6 minutes on 2 threads; not a converged LCO);\n"
     "  --full: the same case on the 193 x 97 grid until the LCO has converged (hours);\n"
     "  --out overrides output.directory; --restart continues from a checkpoint.bin of the same case;\n"
     "  --list-keys prints the case-file keys (docs/cases.md).";
