@@ -58,6 +58,7 @@ struct Lco2dConfig {
   Real cfl = 1000, cfl_start = 1;
   Index cfl_ramp = 6;
   int sweeps = 1;
+  bool cache_lines = true;  ///< keep the line systems for the backward half sweep (same result, faster)
   bool full_coupling = true;
   Real structure_tolerance = 1e-6;
   // stop

@@ -97,6 +97,17 @@ TEST_CASE("lco2d: the same run on 1 and 2 OpenMP threads, bit for bit", "[regres
 #endif
 }
 
+TEST_CASE("lco2d: keeping the line systems (time.cache_lines) changes nothing", "[regression][lco2d]") {
+  auto kept = tiny_case("lines_kept", 0.2);
+  auto plain = tiny_case("lines_plain", 0.2);
+  REQUIRE(kept.cache_lines);  // the default
+  plain.cache_lines = false;
+  REQUIRE(ex::run_lco2d(kept).steps == 4);
+  REQUIRE(ex::run_lco2d(plain).steps == 4);
+  CHECK(slurp(scratch() / "lines_kept" / "history.csv") == slurp(scratch() / "lines_plain" / "history.csv"));
+  CHECK(slurp(scratch() / "lines_kept" / "checkpoint.bin") == slurp(scratch() / "lines_plain" / "checkpoint.bin"));
+}
+
 TEST_CASE("lco2d: a stop request leaves a checkpoint that continues exactly", "[regression][lco2d]") {
   const auto whole = ex::run_lco2d(tiny_case("whole2", 0.3));
   REQUIRE(whole.steps == 6);

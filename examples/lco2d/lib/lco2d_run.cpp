@@ -461,6 +461,7 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
   io.cfl_start = cfg.cfl_start;
   io.cfl_ramp = cfg.cfl_ramp;
   io.sweeps = cfg.sweeps;
+  io.cache_lines = cfg.cache_lines;
 
   const auto t_run = clock::now();
   auto last_report = t_run;

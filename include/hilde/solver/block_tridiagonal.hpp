@@ -38,18 +38,34 @@ class BlockTridiagonal {
       throw std::invalid_argument("BlockTridiagonal: lower, diag, upper and b must have the same length");
     if (n == 0) return;
     m_inv.resize(n);
+    m_lw.resize(n);
     invert(0, diag[0]);
     for (std::size_t j = 1; j < n; ++j) {
-      const Block lw = lower[j] * m_inv[j - 1];  // L_j D'_{j-1}^{-1}
-      diag[j].noalias() -= lw * upper[j - 1];
-      b[j].noalias() -= lw * b[j - 1];
+      m_lw[j] = lower[j] * m_inv[j - 1];  // L_j D'_{j-1}^{-1}
+      diag[j].noalias() -= m_lw[j] * upper[j - 1];
+      b[j].noalias() -= m_lw[j] * b[j - 1];
       invert(j, diag[j]);
     }
-    b[n - 1] = m_inv[n - 1] * b[n - 1];
-    for (std::size_t j = n - 1; j-- > 0;) {
-      const Vec r = b[j] - upper[j] * b[j + 1];
-      b[j].noalias() = m_inv[j] * r;
-    }
+    back_substitute(m_inv, upper, b);
+  }
+
+  /// The factors of the last solve(), row j: the inverse of its eliminated diagonal block, and
+  /// (j >= 1) the multiplier L_j D'_{j-1}^{-1}. With them, substitute() solves the same matrix
+  /// for another right-hand side.
+  [[nodiscard]] const Block& inverse_of_row(std::size_t j) const { return m_inv[j]; }
+  [[nodiscard]] const Block& multiplier_of_row(std::size_t j) const { return m_lw[j]; }
+
+  /// Solves in place, with the factors (inverse, multiplier per row) of an earlier solve() of the
+  /// same matrix: the same operations as solve() after its factorisation, so the same result bit
+  /// for bit.
+  static void substitute(std::span<const Block> inv, std::span<const Block> lw, std::span<const Block> upper,
+                         std::span<Vec> b) {
+    const std::size_t n = b.size();
+    if (inv.size() != n || lw.size() != n || upper.size() != n)
+      throw std::invalid_argument("BlockTridiagonal::substitute: inv, lw, upper and b must have the same length");
+    if (n == 0) return;
+    for (std::size_t j = 1; j < n; ++j) b[j].noalias() -= lw[j] * b[j - 1];
+    back_substitute(inv, upper, b);
   }
 
   /// Inverse of a small block by Gauss–Jordan elimination with partial pivoting (fixed-size loops:
@@ -83,12 +99,20 @@ class BlockTridiagonal {
   }
 
  private:
+  static void back_substitute(std::span<const Block> inv, std::span<const Block> upper, std::span<Vec> b) {
+    const std::size_t n = b.size();
+    b[n - 1] = inv[n - 1] * b[n - 1];
+    for (std::size_t j = n - 1; j-- > 0;) {
+      const Vec r = b[j] - upper[j] * b[j + 1];
+      b[j].noalias() = inv[j] * r;
+    }
+  }
   void invert(std::size_t j, const Block& d) {
     if (!inverse(d, m_inv[j]))
       throw SingularBlock("BlockTridiagonal: diagonal block of row " + std::to_string(j) +
                           " is singular or not finite");
   }
-  std::vector<Block> m_inv;
+  std::vector<Block> m_inv, m_lw;
 };
 
 }  // namespace hilde::solver

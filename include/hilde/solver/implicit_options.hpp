@@ -25,6 +25,11 @@ struct ImplicitOptions {
   /// side). docs/numerics.md, "Implicit time stepping".
   bool roe_lhs = true;
   Real entropy_fix = 0.1;    ///< roe_lhs: |lambda| >= entropy_fix * spectral radius
+  /// Keep each line's block system from the forward half sweep for the backward one (and further
+  /// sweeps) of the same iteration: the same result bit for bit, (2 D - 1) N^2 more doubles per
+  /// cell (2D RANS: 1 kB); 1.16x faster per step of the 2D RANS LCO case (docs/performance.md).
+  /// LineGaussSeidel::cache.
+  bool cache_lines = false;
 
   void validate() const {
     require(std::isfinite(cfl) && cfl > 0, "ImplicitOptions: cfl must be > 0, got " + std::to_string(cfl));

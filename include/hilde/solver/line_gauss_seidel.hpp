@@ -12,7 +12,8 @@
 // already solved (Gauss–Seidel) and the ghost dQ for cells beyond the block (the halo of the
 // neighbour block's latest values, zero at physical boundaries). The R_f are computed once per
 // pseudo iteration (prepare(): u and r stay fixed during its sweeps) and stored per face; the
-// neighbours' Jacobians A(Q_nb; n) are formed on the fly. Usable on one block alone.
+// neighbours' Jacobians A(Q_nb; n) are formed on the fly, or once per iteration with `cache`
+// (the line systems kept for the later sweeps). Usable on one block alone.
 #pragma once
 
 #include <Eigen/Core>
@@ -115,6 +116,12 @@ class LineGaussSeidel {
   /// Read by prepare(); changing them takes a new prepare() before the next sweep.
   bool roe = false;
   Real delta = 0.1;
+  /// Keep each line's system (its block factorisation and the blocks coupling it to the lines
+  /// beside it and to the halo) from the first sweep after prepare() for the later sweeps of the
+  /// same iteration (the backward half sweep, further sweeps): they then only multiply and
+  /// substitute. The same result bit for bit; (2 D - 1) N^2 more doubles per cell (2D, N = 5:
+  /// 1 kB). The diagonal d, u and the boundary Jacobians must not change until the next prepare().
+  bool cache = false;
 
   /// The face (its index) and the neighbour cell of cell c on `side` of `axis`.
   static std::pair<CellIndex, CellIndex> face_and_neighbour(const CellIndex& c, int axis, bool high) {
@@ -132,6 +139,7 @@ class LineGaussSeidel {
     if (r.cells() != u.cells())
       throw std::invalid_argument("LineGaussSeidel::prepare: face coefficients and state of different blocks");
     m_prepared_roe = roe;
+    m_cached = false;
     if (!roe) {
       m_blocks.clear();
       m_r = r;
@@ -220,13 +228,32 @@ class LineGaussSeidel {
     across[line_axis] = 1;
     Index lines = 1;
     for (int a = 0; a < D; ++a) lines *= across[a];
+    const bool reuse = cache && m_cached;
+    const bool keep = cache && !m_cached;
+    if (reuse && (m_cached_axis != line_axis || m_c_inv.size() != std::size_t(lines * len)))
+      throw std::logic_error("LineGaussSeidel::sweep: the kept line systems are of another line axis; prepare() again");
+    m_cached_axis = line_axis;
+    if (keep) {
+      const auto cells = std::size_t(lines * len);
+      m_c_trans.resize(cells * std::size_t(2 * (D - 1)));
+      m_c_upper.resize(cells);
+      m_c_inv.resize(cells);
+      m_c_lw.resize(cells);
+      m_c_lower0.resize(std::size_t(lines));
+    }
     for (Index k = 0; k < lines; ++k) {
       // line k of the sweep (reversed when backward), its transverse index in row-major order
-      Index rem = forward ? k : lines - 1 - k;
+      const Index line = forward ? k : lines - 1 - k;
+      Index rem = line;
       CellIndex c{};
       for (int a = D - 1; a >= 0; --a) {
         c[a] = rem % across[a];
         rem /= across[a];
+      }
+      const auto at = std::size_t(line * len);  // the line's first cell in the cache
+      if (reuse) {
+        resweep(dq, b, c, line, at, len, line_axis, ghost_jacobian);
+        continue;
       }
       for (Index j = 0; j < len; ++j) {
         c[line_axis] = j;
@@ -244,10 +271,12 @@ class LineGaussSeidel {
             rhs -= o * Eigen::Map<const Vec>(dq.cell(nb));
           }
         };
+        int slot = 0;
         for (int a = 0; a < D; ++a) {
           if (a == line_axis) continue;
           for (bool high : {false, true}) {
             const Block o = off_diagonal(u, geo, gas, c, a, high);
+            if (keep) m_c_trans[(at + js) * std::size_t(2 * (D - 1)) + std::size_t(slot++)] = o;
             if ((high && c[a] == n[a] - 1) || (!high && c[a] == 0)) {
               outside(a, high, o);
             } else {
@@ -264,20 +293,80 @@ class LineGaussSeidel {
         rhs_[js] = rhs;
       }
       thomas_.solve(lower_, diag_, upper_, rhs_);
+      if (keep) {
+        m_c_lower0[std::size_t(line)] = lower_[0];
+        for (std::size_t j = 0; j < std::size_t(len); ++j) {
+          m_c_upper[at + j] = upper_[j];
+          m_c_inv[at + j] = thomas_.inverse_of_row(j);
+          m_c_lw[at + j] = thomas_.multiplier_of_row(j);
+        }
+      }
       for (Index j = 0; j < len; ++j) {
         c[line_axis] = j;
         Eigen::Map<Vec>(dq.cell(c)) = rhs_[std::size_t(j)];
       }
     }
+    if (keep) m_cached = true;
   }
 
  private:
+  /// A line of a later sweep with the kept system: the right-hand side from b and the latest dQ
+  /// of the neighbours (the same products in the same order as the first sweep), then the
+  /// substitution with the kept factors.
+  template <class GhostJacobian>
+  void resweep(BlockField<D>& dq, const BlockField<D>& b, CellIndex c, Index line, std::size_t at, Index len,
+               int line_axis, GhostJacobian& ghost_jacobian) {
+    const CellIndex n = dq.cells();
+    for (Index j = 0; j < len; ++j) {
+      c[line_axis] = j;
+      const auto js = std::size_t(j);
+      Vec rhs = Eigen::Map<const Vec>(b.cell(c));
+      auto outside = [&](int a, bool high, const Block& o) {
+        if (ghost_jacobian(c, a, high) == nullptr) {  // a physical ghost was folded into the diagonal
+          CellIndex nb = c;
+          nb[a] += high ? 1 : -1;
+          rhs -= o * Eigen::Map<const Vec>(dq.cell(nb));
+        }
+      };
+      int slot = 0;
+      for (int a = 0; a < D; ++a) {
+        if (a == line_axis) continue;
+        for (bool high : {false, true}) {
+          const Block& o = m_c_trans[(at + js) * std::size_t(2 * (D - 1)) + std::size_t(slot++)];
+          if ((high && c[a] == n[a] - 1) || (!high && c[a] == 0)) {
+            outside(a, high, o);
+          } else {
+            CellIndex nb = c;
+            nb[a] += high ? 1 : -1;
+            rhs -= o * Eigen::Map<const Vec>(dq.cell(nb));
+          }
+        }
+      }
+      if (j == 0) outside(line_axis, false, m_c_lower0[std::size_t(line)]);
+      if (j == len - 1) outside(line_axis, true, m_c_upper[at + js]);
+      rhs_[js] = rhs;
+    }
+    const auto l = std::size_t(len);
+    BlockTridiagonal<N>::substitute(std::span<const Block>(m_c_inv.data() + at, l),
+                                    std::span<const Block>(m_c_lw.data() + at, l),
+                                    std::span<const Block>(m_c_upper.data() + at, l), std::span<Vec>(rhs_.data(), l));
+    for (Index j = 0; j < len; ++j) {
+      c[line_axis] = j;
+      Eigen::Map<Vec>(dq.cell(c)) = rhs_[std::size_t(j)];
+    }
+  }
+
   std::vector<Block> lower_, diag_, upper_;
   std::vector<Vec> rhs_;
   BlockTridiagonal<N> thomas_;
   bool m_prepared_roe = false;
   FaceValues<D, Block> m_blocks;  ///< R_f = r_f I + |A|_f (Roe-type)
   FaceScalars<D> m_r;             ///< r_f (Rusanov-type: R_f = r_f I)
+  // the kept line systems (cache): per cell the transverse neighbour blocks, the upper block, the
+  // factors; per line its first lower block (the halo coupling at the low end)
+  bool m_cached = false;
+  int m_cached_axis = -1;
+  std::vector<Block> m_c_trans, m_c_upper, m_c_inv, m_c_lw, m_c_lower0;
 };
 
 }  // namespace hilde::solver

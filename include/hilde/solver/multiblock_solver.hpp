@@ -708,6 +708,7 @@ class MultiBlockSolver {
       if (!io.roe_lhs) add_inviscid_face_radii<D>(m_u[ls], geo, m_gas, io.jacobian_scale, r);
       m_lgs[ls].roe = io.roe_lhs;
       m_lgs[ls].delta = io.entropy_fix;
+      m_lgs[ls].cache = io.cache_lines;
       if constexpr (P::viscous) add_viscous_face_radii(l, r);
       m_lgs[ls].prepare(m_u[ls], geo, r, m_gas);  // the faces' dissipation blocks, once for all sweeps
       Real s = 0, mx = 0;

@@ -239,3 +239,98 @@ TEST_CASE("implicit and dual-time options are validated", "[implicit]") {
   dt.criterion = solver::InnerCriterion::either;
   CHECK(dt.satisfied(1.0, {1.0, 1e-9}));
 }
+
+TEST_CASE("kept line systems (cache) give the same sweeps bit for bit", "[implicit]") {
+  using G = gas::IdealGas<2, 1>;
+  constexpr int N = G::n_vars;
+  using Block = Eigen::Matrix<Real, N, N>;
+  using Vec = Eigen::Matrix<Real, N, 1>;
+  const G gas;
+  const Index ni = 6, nj = 5;
+  mesh::StructuredGrid<2> g({ni, nj});
+  for (Index i = 0; i <= ni; ++i)
+    for (Index j = 0; j <= nj; ++j) {
+      const Real x = Real(i) / Real(ni), y = Real(j) / Real(nj);
+      g.set_node({i, j}, Eigen::Vector2d(x + 0.04 * std::sin(2 * y), y + 0.06 * x * x));
+    }
+  const mesh::CurvilinearGeometry<2> geo(g);
+  testing::RandomStates<2, 1> rs(11, 0.7);
+  solver::BlockField<2> u({ni, nj}, 3, N), d({ni, nj}, 0, N), b({ni, nj}, 0, N);
+  for (Index i = -3; i < ni + 3; ++i)
+    for (Index j = -3; j < nj + 3; ++j) Eigen::Map<Vec>(u.cell({i, j})) = gas.to_conserved(rs.primitive());
+  solver::for_each_cell<2>({ni, nj}, [&](const std::array<Index, 2>& c) {
+    for (int v = 0; v < N; ++v) {
+      d.cell(c)[v] = geo.volume(c) * 20.0;
+      b.cell(c)[v] = rs.uniform(-1, 1);
+    }
+  });
+  solver::FaceScalars<2> r({ni, nj});
+  solver::add_inviscid_face_radii<2>(u, geo, gas, 1.0, r);
+  // physical boundaries (folded) on the i sides, halo sides (dq read from the ghosts) on the j sides
+  Block refl = Block::Identity();
+  refl(2, 2) = -1;
+  auto ghost_jacobian = [&](const std::array<Index, 2>&, int a, bool) -> const Block* {
+    return a == 0 ? &refl : nullptr;
+  };
+  for (bool roe : {false, true})
+    for (int line_axis : {0, 1}) {
+      solver::LineGaussSeidel<2, G> plain, kept;
+      plain.roe = kept.roe = roe;
+      kept.cache = true;
+      plain.prepare(u, geo, r, gas);
+      kept.prepare(u, geo, r, gas);
+      solver::BlockField<2> dq1({ni, nj}, 3, N), dq2({ni, nj}, 3, N);
+      std::fill(dq1.raw(), dq1.raw() + dq1.size(), 0.0);
+      for (int sweep = 0; sweep < 4; ++sweep) {
+        // a new halo before every half sweep, the same for both
+        for (Index i = 0; i < ni; ++i)
+          for (Index j : {Index(-1), nj})
+            for (int v = 0; v < N; ++v) dq1.cell({i, j})[v] = rs.uniform(-0.1, 0.1);
+        std::copy(dq1.raw(), dq1.raw() + dq1.size(), dq2.raw());
+        const bool forward = sweep % 2 == 0;
+        plain.sweep(u, geo, gas, d, b, dq1, line_axis, forward, ghost_jacobian);
+        kept.sweep(u, geo, gas, d, b, dq2, line_axis, forward, ghost_jacobian);
+        INFO((roe ? "Roe-type" : "Rusanov-type") << ", line axis " << line_axis << ", half sweep " << sweep);
+        REQUIRE(std::equal(dq1.raw(), dq1.raw() + dq1.size(), dq2.raw()));
+      }
+      // a different right-hand side in a later sweep is taken (only the matrix is kept)
+      solver::BlockField<2> b2 = b;
+      b2.cell({1, 1})[0] += 1;
+      solver::BlockField<2> dq3 = dq2;
+      plain.sweep(u, geo, gas, d, b2, dq1, line_axis, true, ghost_jacobian);
+      kept.sweep(u, geo, gas, d, b2, dq3, line_axis, true, ghost_jacobian);
+      CHECK(std::equal(dq1.raw(), dq1.raw() + dq1.size(), dq3.raw()));
+      // the kept systems belong to one line axis
+      CHECK_THROWS_AS(kept.sweep(u, geo, gas, d, b, dq3, 1 - line_axis, true, ghost_jacobian), std::logic_error);
+    }
+}
+
+TEST_CASE("block Thomas: substitute() with the kept factors equals a new solve", "[implicit]") {
+  constexpr int N = 3;
+  using Block = Eigen::Matrix<Real, N, N>;
+  using Vec = Eigen::Matrix<Real, N, 1>;
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<Real> u(-1, 1);
+  const int n = 6;
+  std::vector<Block> lo(n), di(n), up(n);
+  std::vector<Vec> b1(n), b2(n);
+  for (int j = 0; j < n; ++j) {
+    lo[j] = Block::NullaryExpr([&] { return u(gen); });
+    up[j] = Block::NullaryExpr([&] { return u(gen); });
+    di[j] = Block::NullaryExpr([&] { return u(gen); }) + 6 * Block::Identity();
+    b1[j] = Vec::NullaryExpr([&] { return u(gen); });
+    b2[j] = Vec::NullaryExpr([&] { return u(gen); });
+  }
+  solver::BlockTridiagonal<N> t;
+  std::vector<Block> d1 = di, d2 = di;
+  t.solve(lo, d1, up, b1);
+  std::vector<Block> inv(n), lw(n);
+  for (int j = 0; j < n; ++j) {
+    inv[std::size_t(j)] = t.inverse_of_row(std::size_t(j));
+    lw[std::size_t(j)] = t.multiplier_of_row(std::size_t(j));
+  }
+  std::vector<Vec> b3 = b2;
+  t.solve(lo, d2, up, b2);
+  solver::BlockTridiagonal<N>::substitute(inv, lw, up, b3);
+  for (int j = 0; j < n; ++j) CHECK(b2[std::size_t(j)] == b3[std::size_t(j)]);
+}
