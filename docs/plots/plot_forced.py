@@ -38,7 +38,12 @@ def last_period(h, omega):
 
 
 def harmonic(t, y, omega):
-    """Mean, amplitude and phase (deg) of the first harmonic of y(t) over whole periods (trapezoid)."""
+    """Mean, amplitude and phase (deg) of the first harmonic of y(t) over exactly one period ending at
+    t[-1] (y resampled linearly onto it, so runs of different time steps use the same window)."""
+    period = 2 * math.pi / omega
+    ts = np.linspace(t[-1] - period, t[-1], 4001)
+    y = np.interp(ts, t, y)
+    t = ts
     c = np.trapz(y * np.cos(omega * t), t)
     s = np.trapz(y * np.sin(omega * t), t)
     span = t[-1] - t[0]
