@@ -392,8 +392,10 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
     so.cfl = cfg.steady_cfl;
     so.cfl_start = std::min<Real>(1, cfg.steady_cfl);
     so.cfl_ramp = cfg.steady_cfl_ramp;
+    so.cache_lines = cfg.cache_lines;
     Real first = 0, res = 0;
     Index it = 0;
+    bool converged = false;
     say(fmt::format("steady start at alpha = {:.4f} deg, h = {:.5f} c: at most {} pseudo iterations, {} orders",
                     still.alpha / deg, still.h, cfg.steady_max_iterations, cfg.steady_drop_orders));
     while (it < cfg.steady_max_iterations) {
@@ -412,7 +414,10 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
       if (it == 1) first = res;
       if (!std::isfinite(res))
         throw std::runtime_error(fmt::format("the steady start failed: residual not finite in iteration {}", it));
-      if (res <= first * std::pow(10.0, -cfg.steady_drop_orders)) break;
+      if (res <= first * std::pow(10.0, -cfg.steady_drop_orders)) {
+        converged = true;
+        break;
+      }
       if (cfg.every > 0 && it % (10 * cfg.every) == 0) {
         const auto f = s.forces(pb.chord, s.motion().pivot_position()[0], s.motion().pivot_position()[1]);
         say(fmt::format("steady start: iteration {:6d}  residual {:.3e} ({:.2f} orders)  cl {:+.5f}  cm {:+.5f}", it,
@@ -428,8 +433,7 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
     }
     r.steady_seconds = std::chrono::duration<double>(clock::now() - t0).count();
     say(fmt::format("{} after {} iterations ({:.2f} orders, {:.1f} s): cl = {:.5f}, cm = {:.5f}",
-                    r.steady_drop >= cfg.steady_drop_orders
-                        ? "steady start converged"
+                    converged ? "steady start converged"
                         : "warning: steady start NOT converged (startup.steady_max_iterations reached)",
                     r.steady_iterations, r.steady_drop, r.steady_seconds, r.steady_cl, r.steady_cm));
     // the physical time from here (the structure and the motion's rates from their start)

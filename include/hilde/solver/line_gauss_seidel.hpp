@@ -271,21 +271,11 @@ class LineGaussSeidel {
             rhs -= o * Eigen::Map<const Vec>(dq.cell(nb));
           }
         };
-        int slot = 0;
-        for (int a = 0; a < D; ++a) {
-          if (a == line_axis) continue;
-          for (bool high : {false, true}) {
-            const Block o = off_diagonal(u, geo, gas, c, a, high);
-            if (keep) m_c_trans[(at + js) * std::size_t(2 * (D - 1)) + std::size_t(slot++)] = o;
-            if ((high && c[a] == n[a] - 1) || (!high && c[a] == 0)) {
-              outside(a, high, o);
-            } else {
-              CellIndex nb = c;
-              nb[a] += high ? 1 : -1;
-              rhs -= o * Eigen::Map<const Vec>(dq.cell(nb));
-            }
-          }
-        }
+        transverse(dq, c, line_axis, rhs, outside, [&](int slot, int a, bool high) {
+          const Block o = off_diagonal(u, geo, gas, c, a, high);
+          if (keep) m_c_trans[(at + js) * std::size_t(2 * (D - 1)) + std::size_t(slot)] = o;
+          return o;
+        });
         lower_[js] = off_diagonal(u, geo, gas, c, line_axis, false);
         upper_[js] = off_diagonal(u, geo, gas, c, line_axis, true);
         if (j == 0) outside(line_axis, false, lower_[js]);
@@ -310,13 +300,35 @@ class LineGaussSeidel {
   }
 
  private:
+  /// The neighbours of cell c across the faces of every axis but the line's, in a fixed order
+  /// (slot 0, 1, ...): `block(slot, axis, high)` gives the neighbour's block O_f; an interior
+  /// neighbour's latest dQ is taken off rhs, one beyond the block goes to outside(axis, high, O_f).
+  template <class Outside, class BlockOf>
+  static void transverse(const BlockField<D>& dq, const CellIndex& c, int line_axis, Vec& rhs, Outside& outside,
+                         BlockOf&& block) {
+    const CellIndex n = dq.cells();
+    int slot = 0;
+    for (int a = 0; a < D; ++a) {
+      if (a == line_axis) continue;
+      for (bool high : {false, true}) {
+        const Block& o = block(slot++, a, high);
+        if ((high && c[a] == n[a] - 1) || (!high && c[a] == 0)) {
+          outside(a, high, o);
+        } else {
+          CellIndex nb = c;
+          nb[a] += high ? 1 : -1;
+          rhs -= o * Eigen::Map<const Vec>(dq.cell(nb));
+        }
+      }
+    }
+  }
+
   /// A line of a later sweep with the kept system: the right-hand side from b and the latest dQ
   /// of the neighbours (the same products in the same order as the first sweep), then the
   /// substitution with the kept factors.
   template <class GhostJacobian>
   void resweep(BlockField<D>& dq, const BlockField<D>& b, CellIndex c, Index line, std::size_t at, Index len,
                int line_axis, GhostJacobian& ghost_jacobian) {
-    const CellIndex n = dq.cells();
     for (Index j = 0; j < len; ++j) {
       c[line_axis] = j;
       const auto js = std::size_t(j);
@@ -328,20 +340,9 @@ class LineGaussSeidel {
           rhs -= o * Eigen::Map<const Vec>(dq.cell(nb));
         }
       };
-      int slot = 0;
-      for (int a = 0; a < D; ++a) {
-        if (a == line_axis) continue;
-        for (bool high : {false, true}) {
-          const Block& o = m_c_trans[(at + js) * std::size_t(2 * (D - 1)) + std::size_t(slot++)];
-          if ((high && c[a] == n[a] - 1) || (!high && c[a] == 0)) {
-            outside(a, high, o);
-          } else {
-            CellIndex nb = c;
-            nb[a] += high ? 1 : -1;
-            rhs -= o * Eigen::Map<const Vec>(dq.cell(nb));
-          }
-        }
-      }
+      transverse(dq, c, line_axis, rhs, outside, [&](int slot, int, bool) -> const Block& {
+        return m_c_trans[(at + js) * std::size_t(2 * (D - 1)) + std::size_t(slot)];
+      });
       if (j == 0) outside(line_axis, false, m_c_lower0[std::size_t(line)]);
       if (j == len - 1) outside(line_axis, true, m_c_upper[at + js]);
       rhs_[js] = rhs;

@@ -22,6 +22,27 @@
 using namespace hilde;
 
 namespace {
+/// A smoothly curved ni x nj block: x + ax sin(kx y), y + ay x^2 on the unit square.
+mesh::StructuredGrid<2> curved_block(Index ni, Index nj, Real ax, Real kx, Real ay) {
+  mesh::StructuredGrid<2> g({ni, nj});
+  for (Index i = 0; i <= ni; ++i)
+    for (Index j = 0; j <= nj; ++j) {
+      const Real x = Real(i) / Real(ni), y = Real(j) / Real(nj);
+      g.set_node({i, j}, Eigen::Vector2d(x + ax * std::sin(kx * y), y + ay * x * x));
+    }
+  return g;
+}
+
+/// Random conserved states in every cell of u, ghosts included.
+template <class G, class RS>
+void fill_random_states(solver::BlockField<2>& u, const G& gas, RS& rs) {
+  using Vec = Eigen::Matrix<Real, G::n_vars, 1>;
+  const auto n = u.cells();
+  const Index gh = u.ghosts();
+  for (Index i = -gh; i < n[0] + gh; ++i)
+    for (Index j = -gh; j < n[1] + gh; ++j) Eigen::Map<Vec>(u.cell({i, j})) = gas.to_conserved(rs.primitive());
+}
+
 template <int D, int S>
 void check_jacobian(unsigned seed) {
   using G = gas::IdealGas<D, S>;
@@ -119,17 +140,10 @@ TEST_CASE("line Gauss-Seidel sweeps converge to the dense solve of their system"
   const G gas;
   // a smoothly curved 7 x 5 block
   const Index ni = 7, nj = 5;
-  mesh::StructuredGrid<2> g({ni, nj});
-  for (Index i = 0; i <= ni; ++i)
-    for (Index j = 0; j <= nj; ++j) {
-      const Real x = Real(i) / Real(ni), y = Real(j) / Real(nj);
-      g.set_node({i, j}, Eigen::Vector2d(x + 0.05 * std::sin(3 * y), y + 0.08 * x * x));
-    }
-  const mesh::CurvilinearGeometry<2> geo(g);
+  const mesh::CurvilinearGeometry<2> geo(curved_block(ni, nj, 0.05, 3, 0.08));
   testing::RandomStates<2, 1> rs(5, 0.8);
   solver::BlockField<2> u({ni, nj}, 3, N), d({ni, nj}, 0, N), b({ni, nj}, 0, N), dq({ni, nj}, 3, N);
-  for (Index i = -3; i < ni + 3; ++i)
-    for (Index j = -3; j < nj + 3; ++j) Eigen::Map<Vec>(u.cell({i, j})) = gas.to_conserved(rs.primitive());
+  fill_random_states(u, gas, rs);
   solver::for_each_cell<2>({ni, nj}, [&](const std::array<Index, 2>& c) {
     for (int v = 0; v < N; ++v) {
       d.cell(c)[v] = geo.volume(c) * (1.0 / 0.05) + (v == N - 1 ? 0.3 : 0.0);  // V/dtau, a source term
@@ -244,20 +258,12 @@ TEST_CASE("kept line systems (cache) give the same sweeps bit for bit", "[implic
   using G = gas::IdealGas<2, 1>;
   constexpr int N = G::n_vars;
   using Block = Eigen::Matrix<Real, N, N>;
-  using Vec = Eigen::Matrix<Real, N, 1>;
   const G gas;
   const Index ni = 6, nj = 5;
-  mesh::StructuredGrid<2> g({ni, nj});
-  for (Index i = 0; i <= ni; ++i)
-    for (Index j = 0; j <= nj; ++j) {
-      const Real x = Real(i) / Real(ni), y = Real(j) / Real(nj);
-      g.set_node({i, j}, Eigen::Vector2d(x + 0.04 * std::sin(2 * y), y + 0.06 * x * x));
-    }
-  const mesh::CurvilinearGeometry<2> geo(g);
+  const mesh::CurvilinearGeometry<2> geo(curved_block(ni, nj, 0.04, 2, 0.06));
   testing::RandomStates<2, 1> rs(11, 0.7);
   solver::BlockField<2> u({ni, nj}, 3, N), d({ni, nj}, 0, N), b({ni, nj}, 0, N);
-  for (Index i = -3; i < ni + 3; ++i)
-    for (Index j = -3; j < nj + 3; ++j) Eigen::Map<Vec>(u.cell({i, j})) = gas.to_conserved(rs.primitive());
+  fill_random_states(u, gas, rs);
   solver::for_each_cell<2>({ni, nj}, [&](const std::array<Index, 2>& c) {
     for (int v = 0; v < N; ++v) {
       d.cell(c)[v] = geo.volume(c) * 20.0;
