@@ -3,7 +3,8 @@
 // identical final checkpoints (bit for bit), on 1 and on 2 OpenMP threads alike; a stop request (Ctrl-C) ends the run after the
 // current step with a checkpoint that continues exactly too; a non-physical inner iterate retakes
 // the step at a lower pseudo CFL; a steady start keeps the steady loads and its checkpoint
-// continues without it; a damaged or foreign checkpoint is refused; bad case files name the key; docs/cases.md holds the driver's key table.
+// continues without it; a damaged or foreign checkpoint is refused; the shipped case files load;
+// bad case files name the key; docs/cases.md holds the driver's key table.
 #include <catch2/catch.hpp>
 #include <csignal>
 #include <filesystem>
@@ -209,6 +210,28 @@ TEST_CASE("lco2d: foreign and damaged checkpoints are refused", "[regression][lc
   CHECK_THROWS_WITH(ex::run_lco2d(tiny_case("ck_cut", 0.2), {}, cut.string()), Catch::Contains("truncated"));
   CHECK_THROWS_WITH(ex::run_lco2d(tiny_case("ck_none", 0.2), {}, (scratch() / "nope.bin").string()),
                     Catch::Contains("cannot open the checkpoint"));
+}
+
+TEST_CASE("lco2d: the shipped case files load and say what their comments say", "[regression][lco2d][case]") {
+  const auto dir = std::filesystem::path(__FILE__).parent_path() / ".." / ".." / "examples" / "lco2d" / "cases";
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() != ".toml") continue;
+    INFO(e.path().filename().string());
+    CHECK_NOTHROW((void)ex::load_lco2d_case(e.path().string()));
+    ++n;
+  }
+  CHECK(n >= 6);
+  const auto e = ex::load_lco2d_case((dir / "case_e.toml").string());
+  const auto fast = ex::load_lco2d_case((dir / "case_e_dt04.toml").string());
+  CHECK(e.dt == 0.01);  // the paper's step
+  CHECK(fast.dt == 0.04);
+  CHECK(fast.alpha0_deg == e.alpha0_deg);
+  CHECK(fast.initial_aoa_deg == e.initial_aoa_deg);
+  CHECK(fast.airfoil.ni == e.airfoil.ni);
+  CHECK(fast.airfoil.nj == e.airfoil.nj);
+  CHECK(fast.airfoil.mach == e.airfoil.mach);
+  CHECK(fast.full_coupling == e.full_coupling);
 }
 
 TEST_CASE("lco2d: bad case files name the key", "[regression][lco2d][case]") {

@@ -39,6 +39,7 @@ class BlockTridiagonal {
     if (n == 0) return;
     m_inv.resize(n);
     m_lw.resize(n);
+    m_lw[0].setZero();  // row 0 has no lower neighbour: its multiplier is never used
     invert(0, diag[0]);
     for (std::size_t j = 1; j < n; ++j) {
       m_lw[j] = lower[j] * m_inv[j - 1];  // L_j D'_{j-1}^{-1}
@@ -50,7 +51,7 @@ class BlockTridiagonal {
   }
 
   /// The factors of the last solve(), row j: the inverse of its eliminated diagonal block, and
-  /// (j >= 1) the multiplier L_j D'_{j-1}^{-1}. With them, substitute() solves the same matrix
+  /// the multiplier L_j D'_{j-1}^{-1} (zero for j = 0). With them, substitute() solves the same matrix
   /// for another right-hand side.
   [[nodiscard]] const Block& inverse_of_row(std::size_t j) const { return m_inv[j]; }
   [[nodiscard]] const Block& multiplier_of_row(std::size_t j) const { return m_lw[j]; }

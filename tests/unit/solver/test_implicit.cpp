@@ -335,6 +335,7 @@ TEST_CASE("block Thomas: substitute() with the kept factors equals a new solve",
     inv[std::size_t(j)] = t.inverse_of_row(std::size_t(j));
     lw[std::size_t(j)] = t.multiplier_of_row(std::size_t(j));
   }
+  CHECK(t.multiplier_of_row(0).isZero(0.0));  // row 0 has no lower neighbour
   std::vector<Vec> b3 = b2;
   t.solve(lo, d2, up, b2);
   solver::BlockTridiagonal<N>::substitute(inv, lw, up, b3);
