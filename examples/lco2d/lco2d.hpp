@@ -100,7 +100,8 @@ struct LcoProgress {
   Real t = 0, h_mm = 0, alpha_deg = 0, cl = 0, cm = 0;
   Index inner = 0;
   double seconds_per_step = 0, eta_seconds = 0;
-  std::string lco;  ///< the state of the oscillation analysis in words
+  std::string eta_to;  ///< the end eta_seconds estimates: "t_end", "stop.wall_hours" or "the snapshot cycle's end"
+  std::string lco;     ///< the state of the oscillation analysis in words
 };
 
 struct LcoHooks {

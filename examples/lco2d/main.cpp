@@ -42,8 +42,9 @@ int run(int argc, char** argv) {
   };
   hooks.progress = [](const ex::LcoProgress& p) {
     fmt::print("step {:7d}  t {:9.3f}  h {:+.4f} mm  alpha {:+.4f} deg  cl {:+.5f}  cm {:+.5f}  inner {:3d}  "
-               "{:.2f} s/step  to go {:.0f} min  | {}\n",
-               p.step, p.t, p.h_mm, p.alpha_deg, p.cl, p.cm, p.inner, p.seconds_per_step, p.eta_seconds / 60, p.lco);
+               "{:.2f} s/step  {:.0f} min to {}  | {}\n",
+               p.step, p.t, p.h_mm, p.alpha_deg, p.cl, p.cm, p.inner, p.seconds_per_step, p.eta_seconds / 60, p.eta_to,
+               p.lco);
     std::fflush(stdout);
   };
   fmt::print("case: {} ({})\n", cfg.label, cfg.source);

@@ -8,6 +8,7 @@
 // reader (docs/plots/lco_history.py) reads the driver's history and refuses broken ones;
 // stop.lco_reference = "plunge" delimits the cycles by h.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -120,8 +121,13 @@ TEST_CASE("lco2d: a stop request leaves a checkpoint that continues exactly", "[
   ex::LcoHooks hooks;
   hooks.stop = &stop;
   Index seen = 0;
+  bool eta_ok = true;
   hooks.progress = [&](const ex::LcoProgress& p) {
     seen = p.step;
+    // no LCO and no wall limit: the time to go is to t_end (6 steps) at the measured rate
+    eta_ok = eta_ok && p.eta_to == "t_end" &&
+             std::abs(p.eta_seconds - p.seconds_per_step * static_cast<double>(6 - p.step)) <=
+                 1e-12 * (1.0 + p.eta_seconds);
     if (p.step == 2) stop = 1;  // as the SIGINT handler would
   };
   auto c = tiny_case("stopped", 0.3);
@@ -130,6 +136,7 @@ TEST_CASE("lco2d: a stop request leaves a checkpoint that continues exactly", "[
   CHECK(cut.stop == "interrupted");
   CHECK(cut.steps == 2);
   CHECK(seen == 2);
+  CHECK(eta_ok);
   const auto ck = (scratch() / "stopped" / "checkpoint.bin").string();
   const auto rest = ex::run_lco2d(tiny_case("stopped", 0.3), {}, ck);
   CHECK(rest.steps == 6);

@@ -613,7 +613,23 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
         p.inner = row.inner;
         p.seconds_per_step = std::chrono::duration<double>(now - last_report).count() /
                              static_cast<double>(std::max<Index>(1, row.step - last_report_step));
-        p.eta_seconds = p.seconds_per_step * static_cast<double>(total_steps - row.step);
+        // the nearest known end: t_end, the last cycle of a converged LCO (snapshots) or the wall limit
+        Index remaining = total_steps - row.step;
+        p.eta_to = "t_end";
+        if (snapshot_mode) {
+          const auto left = static_cast<Index>(std::ceil((snap_t0 + snap_period - row.t) / cfg.dt - 0.5));
+          remaining = std::min(remaining, std::max<Index>(0, left));
+          p.eta_to = "the snapshot cycle's end";
+        }
+        p.eta_seconds = p.seconds_per_step * static_cast<double>(remaining);
+        if (cfg.wall_hours > 0) {
+          const double wall_left =
+              cfg.wall_hours * 3600.0 - std::chrono::duration<double>(now - t_run).count();
+          if (wall_left < p.eta_seconds) {
+            p.eta_seconds = std::max(0.0, wall_left);
+            p.eta_to = "stop.wall_hours";
+          }
+        }
         p.lco = lco_text;
         hooks.progress(p);
         last_report = now;
