@@ -9,33 +9,15 @@ c_l and c_m, the mean inner iterations per step and the steps whose inner iterat
 (converged = 0) of each file. Exit status 1 when no step is common.
 """
 import argparse
-import csv
+import os
 import sys
 
-HEADER = ["step", "t", "h", "h_mm", "alpha_deg", "cl", "cd", "cm", "inner", "l2_first", "l2_last",
-          "max_last", "structure_residual", "converged"]
+import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import lco_history  # noqa: E402  (the one reader of history.csv)
 
-def read(path):
-    try:
-        f = open(path, newline="")
-    except OSError as e:
-        sys.exit(f"{path}: cannot open ({e.strerror})")
-    with f:
-        reader = csv.reader(f)
-        header = next(reader, None)
-        if header != HEADER:
-            sys.exit(f"{path}:1: expected the lco2d history header {','.join(HEADER)}, found {header}")
-        rows = {}
-        for line, fields in enumerate(reader, start=2):
-            if len(fields) != len(HEADER):
-                sys.exit(f"{path}:{line}: expected {len(HEADER)} fields, found {len(fields)}")
-            try:
-                r = {k: float(v) for k, v in zip(HEADER, fields)}
-            except ValueError as e:
-                sys.exit(f"{path}:{line}: not a number ({e})")
-            rows[int(r["step"])] = r
-        return rows
+PROG = "compare_histories.py"
 
 
 def main():
@@ -44,28 +26,32 @@ def main():
     ap.add_argument("other")
     ap.add_argument("--after", type=int, default=0, help="compare only steps after this one (e.g. the restart step)")
     a = ap.parse_args()
-    ref, oth = read(a.reference), read(a.other)
-    steps = sorted(s for s in set(ref) & set(oth) if s > a.after)
-    if not steps:
-        print(f"no common step after {a.after}", file=sys.stderr)
+    ref = lco_history.read(a.reference, PROG, min_rows=1)
+    oth = lco_history.read(a.other, PROG, min_rows=1)
+    common, i_ref, i_oth = np.intersect1d(ref["step"], oth["step"], return_indices=True)
+    keep = common > a.after
+    i_ref, i_oth = i_ref[keep], i_oth[keep]
+    if i_ref.size == 0:
+        print(f"{PROG}: no common step after {a.after}", file=sys.stderr)
         return 1
+    steps = common[keep].astype(int)
 
     def maxdiff(key):
-        return max(abs(ref[s][key] - oth[s][key]) for s in steps)
+        return float(np.max(np.abs(ref[key][i_ref] - oth[key][i_oth])))
 
-    def inner(rows):
-        return sum(rows[s]["inner"] for s in steps) / len(steps)
+    def inner(d, i):
+        return float(np.mean(d["inner"][i]))
 
-    def capped(rows):
-        return sum(rows[s]["converged"] == 0 for s in steps)
+    def capped(d, i):
+        return int(np.sum(d["converged"][i] == 0))
 
     n = len(steps)
     print(f"steps {steps[0]}-{steps[-1]} ({n} in both)")
     print(f"max |difference|: h {maxdiff('h_mm'):.3e} mm, alpha {maxdiff('alpha_deg'):.3e} deg, "
           f"c_l {maxdiff('cl'):.3e}, c_m {maxdiff('cm'):.3e}")
-    for name, rows in (("reference", ref), ("other", oth)):
-        c = capped(rows)
-        print(f"{name}: {inner(rows):.1f} inner iterations per step, {c} steps at the cap ({100 * c / n:.1f} %)")
+    for name, d, i in (("reference", ref, i_ref), ("other", oth, i_oth)):
+        c = capped(d, i)
+        print(f"{name}: {inner(d, i):.1f} inner iterations per step, {c} steps at the cap ({100 * c / n:.1f} %)")
     return 0
 
 

@@ -1,6 +1,6 @@
 """The one reader of the LCO driver's history CSV (examples/lco2d, `output.directory`/history.csv) for the
-plot scripts of this folder (plot_lco.py, plot_compare.py, plot_modes.py, plot_forced.py), so that they
-agree on what a valid history is. The header must be exactly HEADER (lco_history_header in
+plot scripts of this folder (plot_lco.py, plot_compare.py, plot_modes.py, plot_forced.py, plot_snapshots.py,
+compare_histories.py), so that they agree on what a valid history is. The header must be exactly HEADER (lco_history_header in
 examples/lco2d/lco2d.hpp); every row must have as many numbers; t must increase strictly (a restart
 appended twice would not). Errors name the file and line and stop the script.
 """

@@ -10,12 +10,14 @@ With --history (the driver's history CSV) each panel's title gives alpha and h a
 sonic line (Mach = 1) is drawn over every field. Needs the python3-vtk and python3-matplotlib packages.
 """
 import argparse
-import csv
 import os
 import sys
 import xml.etree.ElementTree as ET
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import lco_history  # noqa: E402  (the one reader of history.csv)
 
 try:
     import vtk
@@ -73,12 +75,8 @@ def blocks(vtm, field):
 
 
 def history(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    if not rows or "t" not in rows[0] or "alpha_deg" not in rows[0] or "h_mm" not in rows[0]:
-        sys.exit(f"{path}: not an lco2d history CSV (needs columns t, h_mm, alpha_deg)")
-    t = np.array([float(r["t"]) for r in rows])
-    return t, np.array([float(r["alpha_deg"]) for r in rows]), np.array([float(r["h_mm"]) for r in rows])
+    d = lco_history.read(path, "plot_snapshots.py", min_rows=1)
+    return d["t"], d["alpha_deg"], d["h_mm"]
 
 
 def centres(x):
