@@ -141,6 +141,12 @@ TEST_CASE("lco2d: a stop request leaves a checkpoint that continues exactly", "[
   const auto rest = ex::run_lco2d(tiny_case("stopped", 0.3), {}, ck);
   CHECK(rest.steps == 6);
   CHECK(slurp(scratch() / "whole2" / "history.csv") == slurp(scratch() / "stopped" / "history.csv"));
+  // the continued run reports the inner-iteration figures of the whole record, as the uninterrupted one
+  // (max_inner = 8 caps the steps of this case: the capped count is a real comparison)
+  REQUIRE(whole.inner_capped > 0);
+  CHECK(rest.inner_total == whole.inner_total);
+  CHECK(rest.inner_max == whole.inner_max);
+  CHECK(rest.inner_capped == whole.inner_capped);
 }
 
 TEST_CASE("lco2d: a non-physical inner iterate retakes the step at a lower pseudo CFL", "[regression][lco2d]") {

@@ -656,12 +656,16 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
                         "  </Collection>\n</VTKFile>\n");
     r.files.push_back((dir / "snapshots.pvd").string());
   }
-  // the analysis of the whole record (inner-iteration figures over this run's steps only)
+  // the analysis of the whole record, a restart's restored steps included (as r.steps): the
+  // inner-iteration total, maximum and capped count are of the same steps, so a continued run
+  // reports what one uninterrupted run would
   r.inner_total = 0;
   r.inner_max = 0;
+  r.inner_capped = 0;
   for (const auto& x : rows) {
     r.inner_total += x.inner;
     r.inner_max = std::max(r.inner_max, x.inner);
+    if (!x.converged) ++r.inner_capped;
   }
   if (!rows.empty()) {
     an = analyse(rows, cfg);
