@@ -71,6 +71,16 @@ if(HILDE_INSTALL)
   set_tests_properties(packaging:find_package_consumer PROPERTIES LABELS packaging)
 endif()
 
+# The repository stands alone: a copy of it in an empty temporary folder (no design folder beside
+# it) builds lco2d and runs its built-in default case from another directory (docs/contributing.md).
+find_program(HILDE_BASH bash)
+if(HILDE_BASH)
+  add_test(NAME packaging:standalone_clone
+           COMMAND ${HILDE_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_standalone.sh ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CXX_COMPILER})
+  set_tests_properties(packaging:standalone_clone PROPERTIES LABELS packaging TIMEOUT 1800 PROCESSORS 2)
+endif()
+
 # MPI: the distributed multi-block solver on 1, 2 and 4 ranks (oversubscribed where the machine
 # has fewer cores) and with 2 OpenMP threads per rank; each run compares itself with serial runs
 # inside the program (tests/mpi/test_mpi_multiblock.cpp has its own main, which starts MPI).

@@ -17,15 +17,17 @@ namespace ex = hilde::examples;
 
 namespace {
 constexpr const char* usage =
-    "usage: lco2d [--case FILE.toml | --full] [--out DIR] [--restart CHECKPOINT] [--summary FILE.json] [--list-keys]\n"
+    "usage: lco2d [--case FILE.toml | --full] [--out DIR] [--t-end T] [--restart CHECKPOINT] [--summary FILE.json]\n"
+    "             [--list-keys]\n"
     "  without --case: the quick built-in Case E (NLR 7301, M = 0.768, initial AoA 0.05 deg, alpha_0 = 0.75 deg)\n"
     "  on a coarse 65 x 33 grid to t = 50 (about 2.5 pitch swings, about 6 minutes on 2 threads; not a converged LCO);\n"
     "  --full: the same case on the 193 x 97 grid until the LCO has converged (hours);\n"
-    "  --out overrides output.directory; --restart continues from a checkpoint.bin of the same case;\n"
+    "  --out overrides output.directory; --t-end overrides stop.t_end (physical time in c/U_inf, > 0);\n"
+    "  --restart continues from a checkpoint.bin of the same case;\n"
     "  --list-keys prints the case-file keys (docs/cases.md).";
 
 int run(int argc, char** argv) {
-  const ex::CommandLine cl(argc, argv, {"case", "out", "restart"}, {"list-keys", "full"}, usage);
+  const ex::CommandLine cl(argc, argv, {"case", "out", "restart", "t-end"}, {"list-keys", "full"}, usage);
   if (cl.has("help")) return fmt::print("{}\n", usage), 0;
   if (cl.has("list-keys")) return fmt::print("{}", ex::lco2d_key_table()), 0;
   if (cl.has("case") && cl.has("full")) throw std::invalid_argument("--full is the built-in full case: not with --case");
@@ -33,6 +35,7 @@ int run(int argc, char** argv) {
                         : cl.has("full") ? ex::default_lco2d_config()
                                          : ex::quick_lco2d_config();
   if (cl.has("out")) cfg.directory = *cl.value("out");
+  if (cl.has("t-end")) cfg.t_end = cl.real_or("t-end", cfg.t_end, 1e-12, 1e12);
 
   ex::LcoHooks hooks;
   hooks.stop = ex::install_stop_on_sigint();

@@ -11,9 +11,11 @@
 #include <vector>
 
 #include "common/cli.hpp"
+#include "common/data.hpp"
 #include "hilde/io/summary.hpp"
 #include "hilde/mesh/ogrid.hpp"
 
+namespace ex = hilde::examples;
 namespace mesh = hilde::mesh;
 using hilde::Index;
 
@@ -23,17 +25,7 @@ constexpr const char* usage =
     "             [--first-spacing DY] [--farfield 20] [--le-spacing 0.002] [--te-spacing 0.0005]\n"
     "             [--out GRID.xyz] [--summary FILE.json]\n"
     "  sizes are nodes (the O-cut node is counted twice: ni-1 distinct nodes around); lengths in chords.\n"
-    "  --coords defaults to the NLR 7301 file ../shared/data/nlr7301.dat (also tried: ../../shared/...).";
-
-std::string default_coords() {
-  const std::vector<std::string> tried{"../shared/data/nlr7301.dat", "../../shared/data/nlr7301.dat"};
-  for (const auto& p : tried)
-    if (std::filesystem::exists(p)) return p;
-  throw std::invalid_argument(fmt::format(
-      "no --coords given and the default NLR 7301 coordinates were not found (tried {} relative to {}); "
-      "pass --coords FILE",
-      fmt::format("'{}' and '{}'", tried[0], tried[1]), std::filesystem::current_path().string()));
-}
+    "  --coords defaults to the NLR 7301 of test case 77 shipped in the repository (examples/data/nlr7301.dat).";
 
 /// ASCII Plot3D, 2D, one block: "1", "ni nj", then all x and all y with i fastest.
 void write_plot3d_ascii(const std::string& path, const mesh::StructuredGrid<2>& g) {
@@ -66,7 +58,7 @@ int run(int argc, char** argv) {
   opt.farfield = cl.real_or("farfield", 20.0, 1.0, 1e4);
   opt.le_spacing = cl.real_or("le-spacing", opt.le_spacing, 1e-6, 0.49);
   opt.te_spacing = cl.real_or("te-spacing", opt.te_spacing, 1e-6, 0.49);
-  const std::string coords_path = cl.has("coords") ? *cl.value("coords") : default_coords();
+  const std::string coords_path = cl.has("coords") ? *cl.value("coords") : ex::default_nlr7301_coordinates("pass --coords FILE");
 
   const auto t0 = std::chrono::steady_clock::now();
   mesh::AirfoilCoordinates coords;

@@ -56,13 +56,13 @@ echo "run_fuzz: fuzzing the case-file reader for ${seconds}s"
 "$work/fuzz_case_file" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
   -dict="$here/case_file.dict" -artifact_prefix="$work/artifacts/" "$work/corpus_case_file" "$here/case_file_seeds"
 
-# The airfoil-coordinates reader, seeded with the NLR 7301 rows of tests/support/airfoils.hpp.
+# The airfoil-coordinates reader, seeded with the shipped NLR 7301 coordinates (examples/data/).
 clang++-14 -std=c++20 -O1 -g -fno-omit-frame-pointer \
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
   -I"$root/include" -isystem /usr/include/eigen3 "$here/fuzz_airfoil.cpp" -o "$work/fuzz_airfoil"
 mkdir -p "$work/corpus_airfoil" "$work/seeds_airfoil"
 printf 'NACA-ish\n1.0 0.0\n0.5 0.06\n0.0 0.0\n0.5 -0.06\n1.0 0.0\n' > "$work/seeds_airfoil/simple.dat"
-if [[ -f "$root/../shared/data/nlr7301.dat" ]]; then cp "$root/../shared/data/nlr7301.dat" "$work/seeds_airfoil/"; fi
+cp "$root/examples/data/nlr7301.dat" "$work/seeds_airfoil/"
 echo "run_fuzz: fuzzing the airfoil reader for ${seconds}s"
 "$work/fuzz_airfoil" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
   -artifact_prefix="$work/artifacts/" "$work/corpus_airfoil" "$work/seeds_airfoil"

@@ -1,5 +1,5 @@
 // The steady_airfoil facade: case reading, grid (generated or Plot3D), dispatch to the solver
-// configuration, output files and summary. Non-generic (STYLE.md section 8.8).
+// configuration, output files and summary. Non-generic (docs/contributing.md, "Edges stay non-generic").
 #include "steady_airfoil/steady_airfoil.hpp"
 
 #include <algorithm>
@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "common/cli.hpp"
+#include "common/data.hpp"
 #include "hilde/io/case_file.hpp"
 #include "hilde/io/plot3d.hpp"
 #include "hilde/io/summary.hpp"
@@ -46,8 +47,8 @@ void read_airfoil_grid_keys(io::CaseFile& cf, SteadyAirfoilConfig& c) {
   const bool has_coords = cf.present("geometry.coordinates"), has_grid = cf.present("geometry.grid_file");
   const auto coords = cf.path("geometry.coordinates", "",
                               "airfoil coordinates, Selig or Lednicer format; when neither this nor "
-                              "geometry.grid_file is given: the NLR 7301, ../shared/data/nlr7301.dat (or "
-                              "../../shared/data/nlr7301.dat) relative to the working directory [file]");
+                              "geometry.grid_file is given: the NLR 7301 of test case 77 shipped in the "
+                              "repository, examples/data/nlr7301.dat [file]");
   const auto grid_file = cf.path("geometry.grid_file", "",
                                  "Plot3D O-grid instead of coordinates: one 2D block, wall at j = 0, far field at "
                                  "j = nj-1, i clockwise with the O-cut i = 0 == i = ni-1 [file]");
@@ -200,16 +201,6 @@ SteadyAirfoilConfig load_steady_airfoil_case(const std::string& path) {
 
 namespace {
 
-std::string default_coordinates() {
-  const std::vector<std::string> tried{"../shared/data/nlr7301.dat", "../../shared/data/nlr7301.dat"};
-  for (const auto& p : tried)
-    if (std::filesystem::exists(p)) return p;
-  throw std::invalid_argument(fmt::format(
-      "no geometry given and the default NLR 7301 coordinates were not found (tried '{}' and '{}' relative to "
-      "{}); set geometry.coordinates in a case file",
-      tried[0], tried[1], std::filesystem::current_path().string()));
-}
-
 void say(const AirfoilHooks& hooks, const std::string& s) {
   if (hooks.message) hooks.message(s);
 }
@@ -251,7 +242,7 @@ detail::AirfoilProblem detail::make_airfoil_problem(const SteadyAirfoilConfig& c
       if ((grid.node({i, 0}) - te).norm() > (le - te).norm()) le = grid.node({i, 0});
     say(hooks, fmt::format("grid: {} ({} x {} nodes, Plot3D)", cfg.grid_file, ni, nj));
   } else {
-    const std::string path = cfg.coordinates.empty() ? default_coordinates() : cfg.coordinates;
+    const std::string path = cfg.coordinates.empty() ? default_nlr7301_coordinates("set geometry.coordinates in a case file") : cfg.coordinates;
     const auto coords = mesh::read_airfoil(path);
     mesh::OGridOptions opt;
     opt.ni = cfg.ni;
