@@ -1,4 +1,4 @@
-# Google Benchmark micro-benchmarks (STYLE.md section 6). Every target is built with -O3 -DNDEBUG
+# Google Benchmark micro-benchmarks (docs/contributing.md). Every target is built with -O3 -DNDEBUG
 # through hilde_add_benchmark, whatever CMAKE_BUILD_TYPE says. See docs/performance.md.
 find_package(benchmark REQUIRED)
 

@@ -1,5 +1,5 @@
 // Minimal command-line parsing shared by the example drivers: --name value pairs and flags,
-// with errors that name the option and what was expected. Non-generic on purpose (STYLE.md 8.8).
+// with errors that name the option and what was expected. Non-generic on purpose (docs/contributing.md, "Edges stay non-generic").
 #pragma once
 
 #include <csignal>

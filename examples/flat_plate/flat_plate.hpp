@@ -1,7 +1,7 @@
 // Zero-pressure-gradient flat plate (NASA Turbulence Modeling Resource, 2D ZPG plate: M = 0.2,
 // Re = 5e6 per unit length, plate 0 <= x <= 2, SA) and its laminar counterpart (Blasius): the
 // implicit RANS / Navier–Stokes solver on a family of two-block grids (mesh/flat_plate.hpp),
-// skin friction at x = 0.97, drag, first-cell y+. Non-template facade (STYLE.md section 8): each
+// skin friction at x = 0.97, drag, first-cell y+. Non-template facade (docs/contributing.md): each
 // solver configuration is instantiated once, in its own TU under lib/.
 #pragma once
 

@@ -1,7 +1,7 @@
 // Shu's isentropic vortex (C.-W. Shu, Lecture Notes in Mathematics 1697, Springer 1998, 325-432):
 // a vortex of strength beta convected by a uniform stream across a periodic box. The exact
 // solution is the initial field translated, so after one period it equals the initial cell
-// averages; the error measures the scheme alone. Non-template facade (STYLE.md section 8): each
+// averages; the error measures the scheme alone. Non-template facade (docs/contributing.md): each
 // solver configuration is instantiated once, in its own TU under lib/.
 #pragma once
 

@@ -2,7 +2,7 @@
 // 2D RANS (WENO5 + LDE + Shen-Zha 4th-order viscous terms + SA) with dual time stepping and line
 // Gauss-Seidel on the NLR 7301 O-grid moving rigidly with the airfoil, coupled fully (inside every
 // pseudo iteration) or loosely with a 2-DOF pitch/plunge structure, a prescribed harmonic motion
-// or a rigid airfoil. Non-template facade (STYLE.md section 8): the solver is the one steady_airfoil
+// or a rigid airfoil. Non-template facade (docs/contributing.md): the solver is the one steady_airfoil
 // instantiates for RANS (its TU), the case file is read here into a plain struct.
 // Keys and defaults: docs/cases.md (`lco2d`), or `lco2d --list-keys`.
 #pragma once

@@ -1,6 +1,6 @@
 // Shock-tube verification of the 1D Euler solver: Sod's problem against the exact Riemann solution
 // and the Shu-Osher shock/entropy-wave interaction against a fine-grid solution.
-// Non-template facade (STYLE.md section 8): every solver configuration is instantiated once, in its
+// Non-template facade (docs/contributing.md): every solver configuration is instantiated once, in its
 // own TU under lib/; the driver main.cpp and tests/regression link the result.
 #pragma once
 

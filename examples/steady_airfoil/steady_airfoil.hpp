@@ -1,7 +1,7 @@
 // Steady inviscid flow past an airfoil: an O-grid (generated from Selig/Lednicer coordinates or
 // read from a Plot3D file) split into blocks, the explicit multi-block Euler solver with local
-// time stepping to a steady state, forces, surface Cp, fields. Non-template facade (STYLE.md
-// section 8): each solver configuration is instantiated once, in its own TU under lib/; the case
+// time stepping to a steady state, forces, surface Cp, fields. Non-template facade
+// (docs/contributing.md): each solver configuration is instantiated once, in its own TU under lib/; the case
 // file is read here into a plain struct. Keys and defaults: docs/cases.md (`steady_airfoil`).
 #pragma once
 

@@ -38,7 +38,7 @@
 // (the last row: hidden test, from 256 x 64, the residual 7.7e-10 of its start at the iteration
 // limit, 6 minutes with the other core busy; the CI test cases about 30 s in Release on one
 // core). The scheme is formally 2nd order (reconstruction of cell averages with one flux per
-// face: docs/numerics.md, WENO5 "Formal order"; DESIGN.md "Formal order, honestly"), and WENO5
+// face: docs/numerics.md, WENO5 "Formal order"; docs/references.md "Formal order, honestly"), and WENO5
 // and Central4 do not raise that: the test asks >= 1.8 in L1 and L2 and >= 1.5 in max on the
 // finest pair (measured 2.00-2.09 and 1.81-2.46; the max norm wanders by +-0.5 between pairs).
 // Can it fail? (each tried on the CI grids): the whole source with the wrong sign, or only its

@@ -1,5 +1,5 @@
 // Internal to the flat_plate example: the pseudo-time loop, generic over the physics. Only the
-// per-configuration TUs of this folder include it (STYLE.md section 8).
+// per-configuration TUs of this folder include it (docs/contributing.md).
 #pragma once
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // Internal to the isentropic_vortex example: the run loop, generic over the solver type. Only the
-// per-configuration TUs in this folder include it, each for one solver type (STYLE.md section 8).
+// per-configuration TUs in this folder include it, each for one solver type (docs/contributing.md).
 #pragma once
 
 #include <Eigen/Core>

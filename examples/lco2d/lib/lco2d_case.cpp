@@ -1,5 +1,5 @@
 // lco2d case file: every key with its range, default and unit (docs/cases.md, `lco2d --list-keys`),
-// and the run's summary keys. Non-generic (STYLE.md section 8.8).
+// and the run's summary keys. Non-generic (docs/contributing.md, "Edges stay non-generic").
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>

@@ -1,6 +1,6 @@
 // The one templated piece of the shock-tube example: build a 1D CartesianSolver for a
 // reconstruction/flux pair, run it to the end time, return the primitive profile. Included only
-// by the solver_<scheme>.cpp TUs, one configuration each (STYLE.md section 8.2).
+// by the solver_<scheme>.cpp TUs, one configuration each (docs/contributing.md, "One configuration per TU").
 #pragma once
 
 #include <array>

@@ -1,6 +1,6 @@
 // Shock-tube solver configuration "muscl_roe": MUSCL with the van Leer limiter + Roe with Harten's
 // entropy fix, SSP-RK3.
-// The only TU that instantiates this CartesianSolver (STYLE.md section 8.2).
+// The only TU that instantiates this CartesianSolver (docs/contributing.md, "One configuration per TU").
 #include "hilde/flux/roe.hpp"
 #include "hilde/reconstruction/muscl.hpp"
 #include "shock_tube/lib/simulate_impl.hpp"

@@ -1,6 +1,6 @@
 // Shock-tube solver configuration "weno5_lde": WENO5 (eps = 1e-2, p = 2) + low-diffusion E-CUSP,
 // SSP-RK3.
-// The only TU that instantiates this CartesianSolver (STYLE.md section 8.2).
+// The only TU that instantiates this CartesianSolver (docs/contributing.md, "One configuration per TU").
 #include "hilde/flux/low_diffusion_ecusp.hpp"
 #include "hilde/reconstruction/weno5.hpp"
 #include "shock_tube/lib/simulate_impl.hpp"

@@ -1,6 +1,6 @@
 // Shock-tube solver configuration "weno5_roe": WENO5 (eps = 1e-2, p = 2) + Roe with Harten's
 // entropy fix, SSP-RK3.
-// The only TU that instantiates this CartesianSolver (STYLE.md section 8.2).
+// The only TU that instantiates this CartesianSolver (docs/contributing.md, "One configuration per TU").
 #include "hilde/flux/roe.hpp"
 #include "hilde/reconstruction/weno5.hpp"
 #include "shock_tube/lib/simulate_impl.hpp"

@@ -1,6 +1,6 @@
 // Internal to the steady_airfoil example: the pseudo-time loop, generic over the reconstruction
 // and the flux. Only the per-configuration TUs in this folder include it, each for one solver
-// type (STYLE.md section 8); the facade (steady_airfoil.cpp) sees the plain structs below.
+// type (docs/contributing.md); the facade (steady_airfoil.cpp) sees the plain structs below.
 #pragma once
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 // steady_airfoil solver configuration "muscl_roe": MUSCL with the van Leer limiter + Roe with
 // Harten's entropy fix, SSP-RK3 in pseudo time with local steps. The only TU that instantiates
-// this MultiBlockSolver (STYLE.md section 8.2).
+// this MultiBlockSolver (docs/contributing.md, "One configuration per TU").
 #include "hilde/flux/roe.hpp"
 #include "hilde/reconstruction/muscl.hpp"
 #include "steady_airfoil/lib/run_airfoil_impl.hpp"

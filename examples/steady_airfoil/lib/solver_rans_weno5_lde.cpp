@@ -1,6 +1,6 @@
 // steady_airfoil RANS configuration "weno5_lde" (flow.model = "sa"): WENO5 + LowDiffusionECusp, Shen-Zha 4th-order
 // viscous terms, Spalart-Allmaras, no-slip wall. The only TU that instantiates this MultiBlockSolver
-// (STYLE.md section 8.2).
+// (docs/contributing.md, "One configuration per TU").
 #include "hilde/flux/low_diffusion_ecusp.hpp"
 #include "hilde/reconstruction/weno5.hpp"
 #include "steady_airfoil/lib/run_airfoil_impl.hpp"

@@ -1,6 +1,6 @@
 // steady_airfoil solver configuration "weno5_lde" (the default): WENO5 + low-diffusion E-CUSP,
 // SSP-RK3 in pseudo time with local steps. The only TU that instantiates this MultiBlockSolver
-// (STYLE.md section 8.2).
+// (docs/contributing.md, "One configuration per TU").
 #include "hilde/flux/low_diffusion_ecusp.hpp"
 #include "hilde/reconstruction/weno5.hpp"
 #include "steady_airfoil/lib/run_airfoil_impl.hpp"

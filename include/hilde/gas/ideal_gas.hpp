@@ -1,5 +1,5 @@
 // Calorically perfect (ideal) gas: p = (gamma - 1) (rho E - rho |u|^2 / 2).
-// Non-dimensional: any consistent scaling; hilde's flow scaling is in DESIGN.md / docs/conventions.md.
+// Non-dimensional: any consistent scaling; hilde's flow scaling is in docs/conventions.md.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-// Free-stream reference state in hilde's non-dimensionalization (DESIGN.md): lengths by chord c,
+// Free-stream reference state in hilde's non-dimensionalization (docs/conventions.md): lengths by chord c,
 // velocity by U_inf, density by rho_inf, pressure by rho_inf U_inf^2, time by c/U_inf.
 #pragma once
 

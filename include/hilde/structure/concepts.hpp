@@ -1,6 +1,6 @@
 // Concept of a structural model policy (Rigid, PrescribedMotion, PitchPlunge2Dof) and the plain
 // values it exchanges with the flow: the aerodynamic loads it receives and the airfoil pose it
-// returns. Scaling (docs/structure.md, DESIGN.md "Non-dimensionalization"): lengths by chord c,
+// returns. Scaling (docs/structure.md, docs/conventions.md): lengths by chord c,
 // time by c/U_inf, angles in radians, loads as coefficients (c_l, and c_m about the elastic axis).
 //
 // The calling sequence is that of dual time stepping (paper section 4.3 and eq. 45), with the

@@ -1,5 +1,5 @@
 // Two-degree-of-freedom pitch/plunge typical section (source paper section 5, eq. 42-45) in the
-// non-dimensional form of the paper (DESIGN.md "Non-dimensionalization", docs/structure.md):
+// non-dimensional form of the paper (docs/conventions.md, docs/structure.md):
 //
 //   [ 1     -x_a  ] q'' + 2 [ d_h w_h   0           ] q' + [ w_h^2   0          ] q = 2/(pi mu) [ c_l ]
 //   [ -x_a  r_a^2 ]         [ 0         r_a^2 d_a w_a ]     [ 0       r_a^2 w_a^2 ]              [ c_m ]
@@ -230,7 +230,7 @@ class PitchPlunge2Dof {
   /// Undamped coupled natural frequencies (per c/U_inf, ascending): omega^2 are the eigenvalues of
   /// K2 q = omega^2 M2 q with M2 = [1 -x_a; -x_a r_a^2], K2 = diag(w_h^2, r_a^2 w_a^2), i.e. the roots
   /// of (r_a^2 - x_a^2) s^2 - r_a^2 (w_h^2 + w_a^2) s + r_a^2 w_h^2 w_a^2 = 0. Table 1, M = 0.768:
-  /// 0.23490 and 0.34145 (DESIGN.md: 0.2349 and 0.3415).
+  /// 0.23490 and 0.34145 (docs/references.md: 0.2349 and 0.3415).
   [[nodiscard]] static std::array<Real, 2> wind_off_frequencies(const Parameters& p) {
     const Real r2 = p.r_alpha * p.r_alpha;
     const Real wh2 = p.omega_h * p.omega_h, wa2 = p.omega_alpha * p.omega_alpha;

@@ -4,7 +4,7 @@
 // with the exact rates alpha_dot = omega alpha_amp cos(omega t + alpha_phase) (likewise h_dot).
 // t in units of c/U_inf, omega per c/U_inf (reduced frequency k = omega c / (2 U_inf) = omega / 2),
 // angles and phases in radians, h / chord positive up. Also the forced start-up of the authors'
-// code (DESIGN.md: h = 0, alpha = alpha_0 + 1 deg sin(k t) for the first steps) is one of these.
+// code (docs/references.md: h = 0, alpha = alpha_0 + 1 deg sin(k t) for the first steps) is one of these.
 #pragma once
 
 #include <cmath>

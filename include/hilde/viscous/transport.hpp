@@ -1,4 +1,4 @@
-// Transport properties of the Navier-Stokes terms in hilde's non-dimensionalization (DESIGN.md):
+// Transport properties of the Navier-Stokes terms in hilde's non-dimensionalization (docs/conventions.md):
 // lengths by c, velocity by U_inf, density by rho_inf, pressure and stress by rho_inf U_inf^2,
 // energy flux by rho_inf U_inf^3, viscosity by mu_inf = mu(T_inf), temperature by T_inf, so that
 // p_inf = 1/(gamma M^2) and T = gamma M^2 p/rho (T_inf = 1).

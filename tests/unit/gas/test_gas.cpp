@@ -1,4 +1,4 @@
-// Ideal gas conversions, Sutherland's law and the reference state of test case 77 (DESIGN.md).
+// Ideal gas conversions, Sutherland's law and the reference state of test case 77 (docs/references.md).
 #include <catch2/catch.hpp>
 
 #include "hilde/gas/ideal_gas.hpp"
@@ -60,7 +60,7 @@ TEST_CASE("Sutherland: dimensional value of air and scaled form", "[gas]") {
   CHECK(s(300.0 / 273.15) == Approx(s.dimensional(300.0) / s.dimensional(273.15)));
 }
 
-TEST_CASE("reference state of test case 77 matches DESIGN.md", "[gas]") {
+TEST_CASE("reference state of test case 77 matches docs/references.md", "[gas]") {
   // T_total ~ 305 K at M = 0.768 gives T_inf ~ 273 K and U_inf ~ 254.5 m/s.
   const Real t_inf = 305.0 / (1 + 0.2 * 0.768 * 0.768);
   const gas::ReferenceState ref(0.768, 1.727e6, t_inf);

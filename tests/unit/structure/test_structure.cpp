@@ -175,7 +175,7 @@ TEST_CASE("PitchPlunge2Dof: wind-off coupled frequencies of Table 1", "[structur
   const Vec2 w_eig = undamped_frequencies(p);
   CHECK(w[0] == Approx(w_eig[0]).epsilon(1e-12));
   CHECK(w[1] == Approx(w_eig[1]).epsilon(1e-12));
-  // in Hz at U_inf = 254.5 m/s, c = 0.3 m (DESIGN.md: about 31.7 and 46.1 Hz)
+  // in Hz at U_inf = 254.5 m/s, c = 0.3 m (docs/references.md: about 31.7 and 46.1 Hz)
   CHECK(w[0] * 254.5 / (2 * std::numbers::pi * 0.3) == Approx(31.7).margin(0.05));
   CHECK(w[1] * 254.5 / (2 * std::numbers::pi * 0.3) == Approx(46.1).margin(0.05));
   // the member function, and the M = 0.753 set (frequencies ~ 1/U_inf: both scale alike)
@@ -372,7 +372,7 @@ TEST_CASE("PitchPlunge2Dof: static aeroelastic equilibrium under the Case E mean
   CHECK(eq.alpha - alpha0 == Approx(f * -0.0816 / (0.197 * 0.197 * 0.31988 * 0.31988)).epsilon(1e-12));
   CHECK(eq.h_dot == 0);
   CHECK(eq.alpha_dot == 0);
-  // DESIGN.md: mean alpha ~ alpha_0 - 0.80 deg ~ -0.05 deg, mean h ~ +0.0032 c ~ +0.96 mm
+  // docs/references.md: mean alpha ~ alpha_0 - 0.80 deg ~ -0.05 deg, mean h ~ +0.0032 c ~ +0.96 mm
   CHECK((eq.alpha - alpha0) / deg == Approx(-0.80).margin(0.005));
   CHECK(eq.alpha / deg == Approx(-0.05).margin(0.005));
   CHECK(eq.h == Approx(0.0032).margin(0.00005));
