@@ -1,0 +1,226 @@
+// lco2d's non-generic output (lco2d_output.hpp).
+#include "lco2d/lib/lco2d_output.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fmt/format.h>
+
+#include "common/cli.hpp"
+#include "hilde/gas/reference_state.hpp"
+
+#ifndef HILDE_SOURCE_DIR
+#define HILDE_SOURCE_DIR "."
+#endif
+
+namespace hilde::examples::lco2d_detail {
+
+std::string fingerprint(const Lco2dConfig& c, Index cells) {
+  return fmt::format("cells={} mach={:.17g} re={:.17g} tinf={:.17g} scheme={} structure={} dt={:.17g} "
+                     "alpha0={:.17g} ea={:.17g} omega=({:.17g},{:.17g}) mu={:.17g} startup={}",
+                     cells, c.airfoil.mach, c.airfoil.flow_reynolds, c.airfoil.t_inf, int(c.airfoil.scheme),
+                     structure_kind_key(c.structure), c.dt, c.alpha0_deg, c.elastic_axis,
+                     c.omega_alpha, c.omega_h, c.mu, c.startup_steps) +
+         (c.steady_start ? fmt::format(" start=steady({},{:.17g},{:.17g},{})", c.steady_max_iterations,
+                                       c.steady_drop_orders, c.steady_cfl, c.steady_cfl_ramp)
+                         : std::string());
+}
+
+solver::DualTimeOptions dual_time_options(const Lco2dConfig& c) {
+  solver::DualTimeOptions dto;
+  dto.dt = c.dt;
+  dto.max_inner = c.max_inner;
+  dto.min_inner = c.min_inner;
+  dto.criterion = c.criterion == "l2"    ? solver::InnerCriterion::l2_drop
+                  : c.criterion == "max" ? solver::InnerCriterion::max_norm
+                                         : solver::InnerCriterion::either;
+  dto.l2_drop_orders = c.drop_orders;
+  dto.max_norm = c.max_norm;
+  return dto;
+}
+
+solver::ImplicitOptions implicit_options(const Lco2dConfig& c) {
+  solver::ImplicitOptions io;
+  io.cfl = c.cfl;
+  io.cfl_start = c.cfl_start;
+  io.cfl_ramp = c.cfl_ramp;
+  io.sweeps = c.sweeps;
+  io.cache_lines = c.cache_lines;
+  return io;
+}
+
+structure::PitchPlungeParameters pitch_plunge_parameters(const Lco2dConfig& c) {
+  return structure::PitchPlungeParameters{.x_alpha = c.x_alpha, .r_alpha = c.r_alpha, .delta_alpha = c.delta_alpha,
+                                          .delta_h = c.delta_h, .mu = c.mu, .omega_alpha = c.omega_alpha,
+                                          .omega_h = c.omega_h};
+}
+
+structure::PrescribedMotionParameters prescribed_motion_parameters(const Lco2dConfig& c) {
+  structure::PrescribedMotionParameters mp;
+  if (c.structure == StructureKind::prescribed) {
+    mp.omega = c.motion_omega;
+    mp.alpha_mean = c.pitch_mean_deg * deg;
+    mp.alpha_amp = c.pitch_amplitude_deg * deg;
+    mp.alpha_phase = c.pitch_phase_deg * deg;
+    mp.h_mean = c.plunge_mean;
+    mp.h_amp = c.plunge_amplitude;
+    mp.h_phase = c.plunge_phase_deg * deg;
+  } else {  // the forced start-up
+    mp.omega = c.startup_omega;
+    mp.alpha_mean = c.alpha0_deg * deg;
+    mp.alpha_amp = c.startup_amplitude_deg * deg;
+  }
+  return mp;
+}
+
+std::vector<std::vector<io::VtkArray>> field_arrays(const std::vector<solver::BlockField<2>>& state, Real gamma,
+                                                    Real rho, Real u2, Real p) {
+  std::vector<std::vector<io::VtkArray>> fields;
+  const Real q_inf = 0.5 * rho * u2;
+  for (const auto& q : state) {
+    auto arrays = io::flow_cell_arrays<2>(q, gamma);
+    io::VtkArray cp{"cp", 1, arrays[2].values};
+    for (Real& v : cp.values) v = (v - p) / q_inf;
+    arrays.push_back(std::move(cp));
+    io::VtkArray nt{"nu_tilde", 1, {}};
+    solver::for_each_cell<2>(q.cells(), [&](const std::array<Index, 2>& i) { nt.values.push_back(q.cell(i)[4] / q.cell(i)[0]); });
+    arrays.push_back(std::move(nt));
+    fields.push_back(std::move(arrays));
+  }
+  return fields;
+}
+
+std::string history_line(const LcoHistoryRow& x) {
+  return fmt::format("{},{:.6f},{:.10e},{:.8e},{:.10e},{:.10g},{:.10g},{:.10g},{},{:.6e},{:.6e},{:.6e},{:.6e},{}\n", x.step,
+                     x.t, x.h, x.h * chord_mm, x.alpha_deg, x.cl, x.cd, x.cm, x.inner, x.l2_first, x.l2_last,
+                     x.max_last, x.structure_residual, x.converged ? 1 : 0);
+}
+
+Real u_inf_of(const Lco2dConfig& c) {
+  return gas::ReferenceState(c.airfoil.mach, c.airfoil.flow_reynolds, c.airfoil.t_inf, c.airfoil.gamma).speed_si();
+}
+
+analysis::OscillationAnalysis analyse(const std::vector<LcoHistoryRow>& rows, const Lco2dConfig& c) {
+  std::vector<Real> t, h, a, cl, cm;
+  for (const auto& x : rows) {
+    t.push_back(x.t);
+    h.push_back(x.h);
+    a.push_back(x.alpha_deg);
+    cl.push_back(x.cl);
+    cm.push_back(x.cm);
+  }
+  analysis::OscillationOptions o;
+  o.converged_cycles = c.lco_cycles;
+  o.tolerance = c.lco_tolerance;
+  o.tolerance_h = c.lco_tolerance;
+  o.reference = c.lco_reference_plunge ? analysis::ReferenceSignal::plunge : analysis::ReferenceSignal::pitch;
+  o.min_amplitude = c.lco_reference_plunge ? 1e-9 : 1e-6;  // c or deg: below this a wiggle is no cycle
+  return analysis::analyse_oscillation(t, h, a, cl, cm, o);
+}
+
+namespace {
+LcoCycle cycle_of(const analysis::Cycle& y, Real u_inf) {
+  LcoCycle z;
+  z.t_start = y.t_start;
+  z.period = y.period;
+  z.frequency_hz = y.frequency * u_inf / chord_m;
+  z.h_mm = y.h.amplitude * chord_mm;
+  z.alpha_deg = y.alpha.amplitude;
+  z.phase_deg = y.phase_deg;
+  z.mean_alpha_deg = y.alpha.mean;
+  z.mean_h_mm = y.h.mean * chord_mm;
+  z.mean_cl = y.cl.mean;
+  z.mean_cm = y.cm.mean;
+  return z;
+}
+}  // namespace
+
+std::string describe(const analysis::OscillationAnalysis& a, Real u_inf) {
+  if (a.cycles.empty()) return "no complete cycle yet";
+  const auto& y = a.cycles.back();
+  return fmt::format("{} cycles, last: h {:.4f} mm, alpha {:.4f} deg, {:.2f} Hz, change {:+.2e}; {}", a.cycles.size(),
+                     y.h.amplitude * chord_mm, y.alpha.amplitude, y.frequency * u_inf / chord_m,
+                     a.last_relative_change, analysis::to_string(a.status));
+}
+
+std::vector<mesh::StructuredGrid<2>> moved_blocks(const mesh::MultiBlockGrid<2>& g, const mesh::RigidMotion<2>& m) {
+  std::vector<mesh::StructuredGrid<2>> out = g.blocks;
+  for (auto& b : out)
+    for (Index i = 0; i < b.nodes(0); ++i)
+      for (Index j = 0; j < b.nodes(1); ++j) b.set_node({i, j}, m.position(b.node({i, j})));
+  return out;
+}
+
+void time_to_go(LcoProgress& p, const RunEnd& end, Index step, Real t, double seconds_per_step, double wall_used) {
+  // the nearest known end: t_end, the last cycle of a converged LCO (snapshots) or the wall limit
+  Index remaining = end.total_steps - step;
+  p.eta_to = "t_end";
+  if (end.snapshot_mode) {
+    const auto left = static_cast<Index>(std::ceil((end.snapshot_end - t) / end.dt - 0.5));
+    remaining = std::min(remaining, std::max<Index>(0, left));
+    p.eta_to = "the snapshot cycle's end";
+  }
+  p.eta_seconds = seconds_per_step * static_cast<double>(remaining);
+  if (end.wall_hours > 0) {
+    const double wall_left = end.wall_hours * 3600.0 - wall_used;
+    if (wall_left < p.eta_seconds) {
+      p.eta_seconds = std::max(0.0, wall_left);
+      p.eta_to = "stop.wall_hours";
+    }
+  }
+}
+
+void finish_record(Lco2dResult& r, const std::vector<LcoHistoryRow>& rows, const Lco2dConfig& cfg,
+                   const std::string& history_path, const LcoHooks& hooks) {
+  const std::filesystem::path dir(cfg.directory);
+  // the analysis of the whole record, a restart's restored steps included (as r.steps): the
+  // inner-iteration total, maximum and capped count are of the same steps, so a continued run
+  // reports what one uninterrupted run would
+  r.inner_total = 0;
+  r.inner_max = 0;
+  r.inner_capped = 0;
+  for (const auto& x : rows) {
+    r.inner_total += x.inner;
+    r.inner_max = std::max(r.inner_max, x.inner);
+    if (!x.converged) ++r.inner_capped;
+  }
+  if (!rows.empty()) {
+    const auto an = analyse(rows, cfg);
+    r.status = analysis::to_string(an.status);
+    r.lco_converged = an.converged;
+    r.last_relative_change = an.last_relative_change;
+    for (const auto& y : an.cycles) r.cycles.push_back(cycle_of(y, r.u_inf));
+    if (!an.cycles.empty()) r.converged = cycle_of(an.lco, r.u_inf);
+    std::string t = "cycle,t_start,period,frequency_hz,h_mm,alpha_deg,phase_deg,mean_alpha_deg,mean_h_mm,mean_cl,mean_cm\n";
+    for (std::size_t k = 0; k < r.cycles.size(); ++k) {
+      const auto& y = r.cycles[k];
+      t += fmt::format("{},{:.4f},{:.5f},{:.4f},{:.6f},{:.6f},{:.3f},{:.6f},{:.6f},{:.6f},{:.6f}\n", k, y.t_start, y.period,
+                       y.frequency_hz, y.h_mm, y.alpha_deg, y.phase_deg, y.mean_alpha_deg, y.mean_h_mm, y.mean_cl,
+                       y.mean_cm);
+    }
+    write_text_file((dir / "cycles.csv").string(), t);
+    r.files.push_back((dir / "cycles.csv").string());
+  }
+  if (cfg.plots && !rows.empty()) {
+    const std::string script = std::string(HILDE_SOURCE_DIR) + "/docs/plots/plot_lco.py";
+    auto say = [&](const std::string& m) {
+      if (hooks.message) hooks.message(m);
+    };
+    if (std::filesystem::exists(script)) {
+      // Debian's python3 (with python3-matplotlib); another python3 on PATH may lack matplotlib
+      const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+      const std::string cmd = fmt::format("{} '{}' '{}' --out '{}' --title '{}' --reference {} > '{}' 2>&1", python,
+                                          script, history_path, (dir / "lco").string(), cfg.label,
+                                          cfg.lco_reference_plunge ? "plunge" : "pitch", (dir / "plot.log").string());
+      if (std::system(cmd.c_str()) == 0)
+        r.files.push_back((dir / "lco_history.png").string());
+      else
+        say("warning: the plots were not made (python3 with matplotlib missing?): see " + (dir / "plot.log").string());
+    } else {
+      say("warning: no plots: " + script + " not found");
+    }
+  }
+}
+
+}  // namespace hilde::examples::lco2d_detail
