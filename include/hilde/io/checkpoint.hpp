@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "hilde/io/binary_archive.hpp"
-#include "hilde/solver/block_field.hpp"
+#include "hilde/field/block_field.hpp"
 #include "hilde/structure/pitch_plunge_2dof.hpp"
 
 namespace hilde::io {
@@ -33,14 +33,14 @@ inline void expect_magic(BinaryReader& r, const Magic& m, const char* what, cons
 
 /// Fields of a set of blocks: their count, then each block's raw values (ghosts included).
 template <int D>
-void put_fields(BinaryWriter& w, const std::vector<solver::BlockField<D>>& st) {
+void put_fields(BinaryWriter& w, const std::vector<field::BlockField<D>>& st) {
   w.put<std::uint64_t>(st.size());
   for (const auto& f : st) w.put_reals(f.raw(), f.size());
 }
 /// Reads what put_fields wrote into fields shaped as `shape`; zero blocks give an empty set (a time
 /// level that does not exist yet). Fails when the blocks or their sizes differ from `shape`.
 template <int D>
-void get_fields(BinaryReader& r, std::vector<solver::BlockField<D>>& st, const std::vector<solver::BlockField<D>>& shape,
+void get_fields(BinaryReader& r, std::vector<field::BlockField<D>>& st, const std::vector<field::BlockField<D>>& shape,
                 const char* what) {
   const auto n = r.get<std::uint64_t>(what);
   if (n == 0) {

@@ -12,14 +12,14 @@
 
 #include "hilde/core/types.hpp"
 #include "hilde/mesh/cartesian_grid.hpp"
-#include "hilde/solver/block_field.hpp"
+#include "hilde/field/block_field.hpp"
 
 namespace hilde::io {
 
 /// Writes the interior cells of `u` on `grid` with gas model `gas` to `path`; the first line is a
 /// comment with the time. Throws std::runtime_error naming the path when it cannot be written.
 template <int D, class Gas>
-void write_state_csv(const std::string& path, const mesh::CartesianGrid<D>& grid, const solver::BlockField<D>& u,
+void write_state_csv(const std::string& path, const mesh::CartesianGrid<D>& grid, const field::BlockField<D>& u,
                      const Gas& gas, Real time) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot open '" + path + "' for writing");
@@ -30,7 +30,7 @@ void write_state_csv(const std::string& path, const mesh::CartesianGrid<D>& grid
   f << "rho";
   for (int d = 0; d < D; ++d) f << ',' << vel[d];
   f << ",p\n";
-  solver::for_each_cell<D>(grid.cells(), [&](const std::array<Index, D>& i) {
+  field::for_each_cell<D>(grid.cells(), [&](const std::array<Index, D>& i) {
     const auto w = gas.to_primitive(Eigen::Map<const typename Gas::Conserved>(u.cell(i)));
     const auto x = grid.center(i);
     std::string line;

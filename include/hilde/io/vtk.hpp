@@ -27,7 +27,7 @@
 #include "hilde/core/types.hpp"
 #include "hilde/gas/state_layout.hpp"
 #include "hilde/mesh/structured_grid.hpp"
-#include "hilde/solver/block_field.hpp"
+#include "hilde/field/block_field.hpp"
 
 namespace hilde::io {
 
@@ -189,7 +189,7 @@ VtkArray make_point_array(std::string name, int n_components, const mesh::Struct
 
 /// Variable `var` of the interior cells of a field, as a scalar cell array.
 template <int D>
-VtkArray cell_variable(std::string name, const solver::BlockField<D>& q, int var) {
+VtkArray cell_variable(std::string name, const field::BlockField<D>& q, int var) {
   if (var < 0 || var >= q.n_vars())
     throw std::invalid_argument("cell_variable: variable " + std::to_string(var) + " of a field with " +
                                 std::to_string(q.n_vars()) + " variables");
@@ -200,7 +200,7 @@ VtkArray cell_variable(std::string name, const solver::BlockField<D>& q, int var
 /// Density, velocity (3 components, so that ParaView treats it as a vector also in 2D), pressure
 /// and Mach number of a conserved ideal-gas field (layout rho, rho u_d, rho E, ...).
 template <int D>
-std::vector<VtkArray> flow_cell_arrays(const solver::BlockField<D>& q, Real gamma) {
+std::vector<VtkArray> flow_cell_arrays(const field::BlockField<D>& q, Real gamma) {
   using L = gas::StateLayout<D>;
   if (q.n_vars() < L::n_vars)
     throw std::invalid_argument("flow_cell_arrays: the field has " + std::to_string(q.n_vars()) +

@@ -61,4 +61,15 @@ struct Rans {
   Sch scheme{};
 };
 
+/// Ghost layers the physics' own stencils read: none for the Euler equations, the viscous scheme's
+/// (viscous::ghost_layers) for Navier-Stokes and RANS. A solver keeps the maximum of this and its
+/// reconstruction's, so any reconstruction composes with any viscous scheme.
+template <class P>
+inline constexpr int physics_ghost_layers = [] {
+  if constexpr (P::viscous)
+    return viscous::ghost_layers<typename P::scheme_type>;
+  else
+    return 0;
+}();
+
 }  // namespace hilde::solver

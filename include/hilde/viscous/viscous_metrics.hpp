@@ -29,7 +29,7 @@
 #include "hilde/core/index_loops.hpp"
 #include "hilde/core/types.hpp"
 #include "hilde/mesh/metrics.hpp"
-#include "hilde/solver/block_field.hpp"
+#include "hilde/field/block_field.hpp"
 #include "hilde/viscous/concepts.hpp"
 #include "hilde/viscous/detail/stencils.hpp"
 
@@ -50,7 +50,7 @@ class ViscousMetrics {
 
   /// \param centres cell-centre coordinates, D components per cell, ghosts and corners filled
   /// \throws std::invalid_argument for a field of the wrong shape, mesh::FoldedGrid for J <= 0
-  explicit ViscousMetrics(const solver::BlockField<D>& centres, Sch = {}) : m_n(centres.cells()) {
+  explicit ViscousMetrics(const field::BlockField<D>& centres, Sch = {}) : m_n(centres.cells()) {
     require(centres.n_vars() == D, "ViscousMetrics: the coordinate field must have " + std::to_string(D) +
                                        " components per cell, got " + std::to_string(centres.n_vars()));
     require(centres.ghosts() >= ghost_layers<Sch>,

@@ -28,7 +28,7 @@
 #include "hilde/core/types.hpp"
 #include "hilde/gas/sutherland.hpp"
 #include "hilde/parallel/for_each.hpp"
-#include "hilde/solver/block_field.hpp"
+#include "hilde/field/block_field.hpp"
 #include "hilde/viscous/concepts.hpp"
 #include "hilde/viscous/detail/stencils.hpp"
 #include "hilde/viscous/no_scalar_diffusion.hpp"
@@ -67,8 +67,8 @@ class ViscousResidual {
   /// Adds the viscous right-hand side of `u` to `k` (k = dQ/dt) for every interior cell.
   /// \param mu_t eddy viscosity per cell in units of mu_inf (1 component, ghosts filled), or
   ///             nullptr for laminar flow
-  void add(const solver::BlockField<D>& u, solver::BlockField<D>& k, const Metrics& metrics,
-           const solver::BlockField<D>* mu_t = nullptr) {
+  void add(const field::BlockField<D>& u, field::BlockField<D>& k, const Metrics& metrics,
+           const field::BlockField<D>* mu_t = nullptr) {
     require(k.cells() == u.cells() && k.n_vars() == n_vars,
             "add_viscous_residual: the right-hand side must have the shape of the state");
     prepare(u, metrics, mu_t);
@@ -103,7 +103,7 @@ class ViscousResidual {
   /// of `ghosts` layers, corners included) from `u`; add() calls it. Exposed with line_fluxes for
   /// tests and diagnostics. The outermost corner cells of the box are converted too but never
   /// read by the stencils, so their content does not matter.
-  void prepare(const solver::BlockField<D>& u, const Metrics& metrics, const solver::BlockField<D>* mu_t) {
+  void prepare(const field::BlockField<D>& u, const Metrics& metrics, const field::BlockField<D>* mu_t) {
     require(u.n_vars() == n_vars, "add_viscous_residual: the state has " + std::to_string(u.n_vars()) +
                                       " components, the gas model " + std::to_string(n_vars));
     require(u.ghosts() >= ghosts, "add_viscous_residual: the scheme needs " + std::to_string(ghosts) +
@@ -114,7 +114,7 @@ class ViscousResidual {
               "add_viscous_residual: the eddy viscosity field must have 1 component, the state's cells and " +
                   std::to_string(ghosts) + " ghost layers");
     }
-    if (m_work.cells() != u.cells() || m_work.n_vars() != n_work) m_work = solver::BlockField<D>(u.cells(), ghosts, n_work);
+    if (m_work.cells() != u.cells() || m_work.n_vars() != n_work) m_work = field::BlockField<D>(u.cells(), ghosts, n_work);
     std::array<Index, D> box = u.cells();
     for (int d = 0; d < D; ++d) box[d] += 2 * ghosts;
     for_each_index_in_box<D>(box, [&](CellIndex c) {
@@ -212,7 +212,7 @@ class ViscousResidual {
   G m_gas;
   Transport<Law> m_transport;
   [[no_unique_address]] Diffusion m_diffusion;
-  solver::BlockField<D> m_work;
+  field::BlockField<D> m_work;
 };
 
 /// Adds the viscous right-hand side of `u` to `k` (k = dQ/dt) for every interior cell; see
@@ -220,10 +220,10 @@ class ViscousResidual {
 /// \param mu_t eddy viscosity per cell in units of mu_inf, or nullptr (laminar)
 template <int D, ViscousScheme Sch, class G, ViscosityLaw Law, class Diffusion = NoScalarDiffusion>
   requires ScalarDiffusion<Diffusion, G::n_scalars>
-void add_viscous_residual(const solver::BlockField<D>& u, solver::BlockField<D>& k,
+void add_viscous_residual(const field::BlockField<D>& u, field::BlockField<D>& k,
                           const ViscousMetrics<D, Sch>& metrics, const Sch& scheme, const G& gas,
                           const Transport<Law>& transport,
-                          const std::type_identity_t<solver::BlockField<D>>* mu_t = nullptr,
+                          const std::type_identity_t<field::BlockField<D>>* mu_t = nullptr,
                           const Diffusion& diffusion = {}) {
   ViscousResidual<D, Sch, G, Law, Diffusion> op(scheme, gas, transport, diffusion);
   op.add(u, k, metrics, mu_t);

@@ -15,7 +15,7 @@ using namespace hilde;
 
 namespace {
 struct Levels {  // the shape of solver::MultiBlockSolver::TimeLevels
-  std::vector<solver::BlockField<2>> u, qn, qnm1;
+  std::vector<field::BlockField<2>> u, qn, qnm1;
   Real time = 0;
   Index steps = 0, iterations = 0;
 };
@@ -26,8 +26,8 @@ struct Row {
 };
 constexpr io::Magic magic = "hilde-test-ck01";
 
-std::vector<solver::BlockField<2>> fields(Real seed) {
-  std::vector<solver::BlockField<2>> st;
+std::vector<field::BlockField<2>> fields(Real seed) {
+  std::vector<field::BlockField<2>> st;
   st.emplace_back(std::array<Index, 2>{4, 3}, 3, 5);
   st.emplace_back(std::array<Index, 2>{2, 5}, 3, 5);
   Real v = seed;
@@ -40,7 +40,7 @@ std::string scratch(const std::string& name) {
   std::filesystem::create_directories(d);
   return (d / name).string();
 }
-bool same(const std::vector<solver::BlockField<2>>& a, const std::vector<solver::BlockField<2>>& b) {
+bool same(const std::vector<field::BlockField<2>>& a, const std::vector<field::BlockField<2>>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t l = 0; l < a.size(); ++l) {
     if (a[l].size() != b[l].size() || a[l].cells() != b[l].cells()) return false;

@@ -1,0 +1,118 @@
+// The implicit pseudo-time iteration's data on a BlockSet (docs/numerics.md, "Implicit time
+// stepping"): per local block the right-hand side V R, the diagonal V (1/dtau + a0/dt), the update
+// dQ (with ghosts, for the neighbours' latest values across interfaces), the face coefficients, the
+// line Gauss-Seidel solver with its kept line systems, and the linearised physical boundary
+// conditions; the operators that fill them (right-hand side and diagonal with the BDF term of
+// eq. 41, boundary Jacobians) and the relaxation sweeps.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "hilde/core/types.hpp"
+#include "hilde/solver/block_set.hpp"
+#include "hilde/solver/curvilinear_boundary.hpp"
+#include "hilde/solver/implicit_options.hpp"
+#include "hilde/solver/line_gauss_seidel.hpp"
+
+namespace hilde::solver {
+
+/// Workspace of the implicit iteration, one entry per local block.
+template <int D, class Gas>
+struct ImplicitWorkspace {
+  static constexpr int n_vars = Gas::n_vars;
+  using Field = field::BlockField<D>;
+  using Block = Eigen::Matrix<Real, n_vars, n_vars>;
+  std::vector<Field> rhs, diag, dq;
+  std::vector<FaceScalars<D>> radii;
+  std::vector<LineGaussSeidel<D, Gas>> lgs;
+  std::vector<std::array<std::array<std::vector<Block>, 2>, D>> bc_jac;  ///< [block][axis][side][cell]
+
+  /// Allocates the fields for the blocks of bs (once; nothing when they are there).
+  template <class C>
+  void ensure(const BlockSet<D, C>& bs, int ghosts) {
+    const Index nl = bs.local_blocks();
+    if (rhs.size() == std::size_t(nl)) return;
+    rhs.clear();
+    diag.clear();
+    dq.clear();
+    radii.clear();
+    lgs.assign(std::size_t(nl), LineGaussSeidel<D, Gas>{});
+    for (const auto& geo : bs.geometry()) {
+      rhs.emplace_back(geo.cells(), 0, n_vars);
+      diag.emplace_back(geo.cells(), 0, n_vars);
+      dq.emplace_back(geo.cells(), ghosts, n_vars);
+      radii.emplace_back(geo.cells());
+    }
+  }
+
+  /// Row-major index of cell c among the cells of a side of axis a (c[a] ignored).
+  static std::size_t side_index(const std::array<Index, D>& n, int a, const std::array<Index, D>& c) {
+    Index o = 0;
+    for (int t = 0; t < D; ++t)
+      if (t != a) o = o * n[t] + c[t];
+    return std::size_t(o);
+  }
+
+  /// Linearised boundary conditions of local block l (boundary_ghost_jacobian for every cell next
+  /// to a physical side of state u); interface sides get none (their ghosts are the halo).
+  template <int S, class C>
+  void update_boundary_jacobians(const BlockSet<D, C>& bs, const std::vector<Field>& u, const BoundaryKernels<D, S>& kernels,
+                                 const Gas& gas, Index l) {
+    using CellIndex = std::array<Index, D>;
+    const auto ls = std::size_t(l);
+    if (bc_jac.size() != u.size()) bc_jac.resize(u.size());
+    const auto& geo = bs.geometry(l);
+    const auto n = geo.cells();
+    const auto& sides = bs.sides(l);
+    for (int a = 0; a < D; ++a)
+      for (mesh::Side s : {mesh::Side::low, mesh::Side::high}) {
+        auto& out = bc_jac[ls][std::size_t(a)][static_cast<std::size_t>(s)];
+        const mesh::SideSpec& sp = sides(a, s);
+        if (sp.is_interface()) {
+          out.clear();
+          continue;
+        }
+        CellIndex ext = n;
+        ext[a] = 1;
+        Index count = 1;
+        for (int t = 0; t < D; ++t) count *= ext[t];
+        out.resize(std::size_t(count));
+        field::for_each_cell<D>(ext, [&](CellIndex c) {
+          c[a] = s == mesh::Side::low ? 0 : n[a] - 1;
+          // the far field's ghost switches its donor where the normal velocity changes sign (flow
+          // along the boundary): its linearisation is left out there (dQ_ghost = 0, the far field
+          // lagged), which keeps the iteration robust at large CFL
+          out[side_index(n, a, c)] = sp.kind == mesh::SideKind::far_field
+                                         ? Block::Zero()
+                                         : boundary_ghost_jacobian<D, S>(u[ls], geo, sp.kind, a, s, c, kernels, gas);
+        });
+      }
+  }
+
+  /// `io.sweeps` forward and backward line Gauss-Seidel sweeps of every local block on the
+  /// prepared systems, dQ exchanged across interfaces before each half sweep. Collective.
+  template <class C>
+  void relax(BlockSet<D, C>& bs, const std::vector<Field>& u, const Gas& gas, const ImplicitOptions& io) {
+    using CellIndex = std::array<Index, D>;
+    for (int sweep = 0; sweep < io.sweeps; ++sweep)
+      for (bool forward : {true, false}) {
+        bs.exchange(dq);  // the neighbours' latest dQ; physical ghosts stay zero
+        bs.for_each_local_block([&](Index l) {
+          const auto ls = std::size_t(l);
+          const auto& jac = bc_jac[ls];
+          const auto n = bs.geometry(l).cells();
+          auto ghost_jacobian = [&](const CellIndex& c, int a, bool high) -> const Block* {
+            const auto& side = jac[std::size_t(a)][high ? 1 : 0];
+            return side.empty() ? nullptr : &side[side_index(n, a, c)];
+          };
+          lgs[ls].sweep(u[ls], bs.geometry(l), gas, diag[ls], rhs[ls], dq[ls], io.line_axis, forward, ghost_jacobian);
+        });
+      }
+  }
+};
+
+}  // namespace hilde::solver
