@@ -58,6 +58,22 @@ if(TARGET hilde::toml)
   target_link_libraries(hilde_header_check PRIVATE hilde::toml)
 endif()
 hilde_target_options(hilde_header_check)
+# Every public header in one TU: the second compiler's warning check (.ci/sanitizers) needs each
+# header compiled once, not once per header (self-containment is the per-header check's job).
+set(_all_includes "")
+foreach(h ${HILDE_PUBLIC_HEADERS})
+  if(NOT MPI_CXX_FOUND AND h STREQUAL "hilde/parallel/mpi_communicator.hpp")
+    continue()
+  endif()
+  string(APPEND _all_includes "#include <${h}>\n")
+endforeach()
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/surrogates_all/all_headers.cpp CONTENT "${_all_includes}")
+add_library(hilde_header_check_all OBJECT ${CMAKE_CURRENT_BINARY_DIR}/surrogates_all/all_headers.cpp)
+target_link_libraries(hilde_header_check_all PRIVATE hilde::hilde)
+if(TARGET hilde::toml)
+  target_link_libraries(hilde_header_check_all PRIVATE hilde::toml)
+endif()
+hilde_target_options(hilde_header_check_all)
 
 # find_package(hilde) from an installed prefix: install this tree, build a consumer against it.
 if(HILDE_INSTALL)
@@ -78,7 +94,7 @@ if(HILDE_BASH)
   add_test(NAME packaging:standalone_clone
            COMMAND ${HILDE_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_standalone.sh ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CXX_COMPILER})
-  set_tests_properties(packaging:standalone_clone PROPERTIES LABELS packaging TIMEOUT 1800 PROCESSORS 2)
+  set_tests_properties(packaging:standalone_clone PROPERTIES LABELS packaging TIMEOUT 1800)
 endif()
 
 # MPI: the distributed multi-block solver on 1, 2 and 4 ranks (oversubscribed where the machine
@@ -87,6 +103,7 @@ endif()
 # mpi_communicator.hpp is the only header needing MPI's include path in the header check.
 if(MPI_CXX_FOUND)
   target_link_libraries(hilde_header_check PRIVATE MPI::MPI_CXX)
+  target_link_libraries(hilde_header_check_all PRIVATE MPI::MPI_CXX)
   add_executable(hilde_mpi_multiblock mpi/test_mpi_multiblock.cpp)
   target_link_libraries(hilde_mpi_multiblock PRIVATE hilde::mpi hilde::openmp Catch2::Catch2)
   target_include_directories(hilde_mpi_multiblock PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
