@@ -19,6 +19,7 @@
 
 #include "hilde/core/assert.hpp"
 #include "hilde/core/types.hpp"
+#include "hilde/coupling/concepts.hpp"
 #include "hilde/mesh/rigid_motion.hpp"
 #include "hilde/solver/implicit_options.hpp"
 #include "hilde/structure/concepts.hpp"
@@ -52,10 +53,10 @@ struct StepReport {
   Index structure_iterations = 0;
 };
 
-/// Couples `Flow` (solver::MultiBlockSolver in 2D: begin_physical_step, inner_iteration,
-/// end_physical_step, forces, set_motion) with the structural model `St`. Holds references: both
+/// Couples `Flow` (a CoupledFlow, coupling/concepts.hpp: solver::MultiBlockSolver in 2D) with the
+/// structural model `St`. Holds references: both
 /// must outlive it.
-template <class Flow, structure::StructuralModel St>
+template <CoupledFlow Flow, structure::StructuralModel St>
 class FluidStructure {
  public:
   FluidStructure(Flow& flow, St& structure, CouplingOptions options = {})

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "hilde/coupling/concepts.hpp"
 #include "hilde/flux/low_diffusion_ecusp.hpp"
 #include "hilde/mesh/metrics.hpp"
 #include "hilde/mesh/rigid_motion.hpp"
@@ -148,4 +149,25 @@ TEST_CASE("a static grid disturbs nothing; a moving grid with a wrong face speed
   geo.face(0, {3, 3}).lt *= 1.001;
   const Real sum = geo.face(0, {4, 3}).lt - geo.face(0, {3, 3}).lt + geo.face(1, {3, 4}).lt - geo.face(1, {3, 3}).lt;
   CHECK(std::abs(sum) > 1e-8);
+}
+
+namespace {
+struct SteadyOnly {  // a flow without the split physical step: not coupleable
+  void start_physical_time(Real) {}
+  [[nodiscard]] Real physical_time() const { return 0; }
+  [[nodiscard]] solver::ForceCoefficients forces(Real, Real, Real) const { return {}; }
+  void set_motion(const mesh::RigidMotion<2>&) {}
+  [[nodiscard]] const mesh::RigidMotion<2>& motion() const { return m_motion; }
+  mesh::RigidMotion<2> m_motion;
+};
+}  // namespace
+
+TEST_CASE("the multi-block solvers are flows a coupler can drive", "[coupling][concepts]") {
+  using Euler = solver::MultiBlockSolver<2, reconstruction::Weno5, flux::LowDiffusionECusp>;
+  using Rans = solver::MultiBlockSolver<2, reconstruction::Weno5, flux::LowDiffusionECusp, time::SspRk3, 1,
+                                        parallel::SerialCommunicator, solver::Rans<viscous::Central4>>;
+  STATIC_REQUIRE(coupling::CoupledFlow<Euler>);
+  STATIC_REQUIRE(coupling::CoupledFlow<Rans>);
+  STATIC_REQUIRE(!coupling::CoupledFlow<SteadyOnly>);
+  STATIC_REQUIRE(!coupling::CoupledFlow<int>);
 }
