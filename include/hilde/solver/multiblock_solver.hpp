@@ -68,8 +68,9 @@ struct ResidualTimings {
   Index calls = 0;
 };
 
-/// Explicit multi-block Euler solver (2D or 3D), distributed over the ranks of a communicator.
-/// Block ids are those of the global grid: `blocks()` counts all of them, the rank holds the
+/// Multi-block flow solver (2D or 3D; Euler, Navier-Stokes or RANS by the physics P), distributed
+/// over the ranks of a communicator: a BlockSet, the state and its time levels, and the operators of
+/// solver/ composed into explicit and implicit pseudo steps and dual time. Block ids are those of the global grid: `blocks()` counts all of them, the rank holds the
 /// fields and metrics of `local_blocks()` of them, and `state()[l]` is local block
 /// `partition().global_id(l)`. Members that take a block id need a block of this rank. The nodes
 /// of the global grid (`grid()`) stay on every rank for the topology. Everything that reduces over
