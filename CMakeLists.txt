@@ -8,6 +8,9 @@ option(HILDE_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" OFF)
 option(HILDE_INSTALL "Generate install rules" ${PROJECT_IS_TOP_LEVEL})
 option(HILDE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors in hilde's own targets" OFF)
 set(HILDE_SANITIZE "" CACHE STRING "Sanitizers for tests and examples, e.g. address,undefined")
+set(HILDE_ARCH "" CACHE STRING
+    "-march of hilde's own targets (tests, drivers, benchmarks), e.g. x86-64-v3 or native; empty: the compiler's default")
+option(HILDE_ARCH_FMA "With HILDE_ARCH: let the compiler contract a*b+c into FMA (faster; results then differ from the default build in the last bits)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

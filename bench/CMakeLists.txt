@@ -38,3 +38,12 @@ if(OpenMP_CXX_FOUND)
   target_include_directories(bench_implicit_omp PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(bench_implicit_omp PRIVATE hilde::openmp)
 endif()
+
+# The inner iteration and the physical step of the 2D RANS LCO case (lco2d's solver on Case E's
+# 193 x 97 grid), with the left-hand side rebuilt every 1, 3, 10, 1000 iterations
+# (docs/performance.md, "Frozen left-hand side"). Needs the drivers' libraries.
+if(TARGET hilde_lco2d_lib)
+  hilde_add_benchmark(bench_rans_inner solver/bench_rans_inner.cpp)
+  target_link_libraries(bench_rans_inner PRIVATE hilde_lco2d_lib)
+  target_include_directories(bench_rans_inner PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+endif()

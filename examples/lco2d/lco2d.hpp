@@ -35,7 +35,8 @@ struct Lco2dConfig {
   Real omega_alpha = 0.31988, omega_h = 0.24306;
   Real elastic_axis = 0.25;      ///< x/c of the elastic axis (rotation point, moment reference)
   Real alpha0_deg = 0.75;        ///< wind-off pitch angle alpha_0
-  Real initial_aoa_deg = 0.05;   ///< pitch angle at t = 0 (the grid starts rotated by it)
+  Real initial_pitch_deg = 0.05;   ///< pitch angle at t = 0 (the grid starts rotated by it)
+  Real aoa_deg = 0;                ///< free-stream angle of attack: a fixed incidence on top of the pitch
   Real initial_h = 0;            ///< plunge at t = 0 [chord]
   // optional forced start-up (FASIP): alpha = alpha_0 + A sin(k t), h = 0 for that many steps
   Index startup_steps = 0;
@@ -59,8 +60,11 @@ struct Lco2dConfig {
   Index cfl_ramp = 6;
   int sweeps = 1;
   bool cache_lines = true;  ///< keep the line systems for the backward half sweep (same result, faster)
+  Index lhs_every = 100;    ///< rebuild the implicit left-hand side every this many inner iterations (and when the CFL changes)
+  Index steady_lhs_every = 1;  ///< the same in the steady start
   bool full_coupling = true;
   Real structure_tolerance = 1e-6;
+  Real loads_tolerance = 0;  ///< full coupling: end a step also when c_l, c_m settled to this (0: off)
   // stop
   Real t_end = 2000;           ///< [c/U_inf]
   Real lco_tolerance = 1e-3;   ///< cycle-to-cycle relative amplitude change of a converged LCO
@@ -76,7 +80,7 @@ struct Lco2dConfig {
   bool snapshots = true;         ///< fields at 10 phases of one more cycle once the LCO has converged
   bool plots = true;             ///< run docs/plots/plot_lco.py on the history (needs python3 + matplotlib)
   std::string source = "<built-in default case>";
-  std::string label = "Case E (M = 0.768, initial AoA 0.05 deg, alpha_0 = 0.75 deg)";
+  std::string label = "Case E (M = 0.768, initial pitch 0.05 deg, alpha_0 = 0.75 deg)";
 };
 
 [[nodiscard]] Lco2dConfig read_lco2d_case(io::CaseFile& cf);

@@ -8,7 +8,7 @@ studied.
       --base examples/lco2d/cases/case_e.toml --alpha0 0.68,0.70,0.75 --aoa 0,0.05 \\
       --jobs 2 --out sweep_out [--set stop.t_end=600] [--set grid.ni=97 --set grid.nj=49]
 
-Every run gets its own case file (the base file with [structure] alpha0_deg and initial_aoa_deg
+Every run gets its own case file (the base file with [structure] alpha0_deg and initial_pitch_deg
 replaced, --set overrides applied; written to OUT/<run>/case.toml) and output folder, and its summary
 JSON; a run that exists already with a summary is not run again (so an interrupted sweep resumes:
 the lco2d checkpoint of an unfinished run is continued with --restart). Threads per run:
@@ -84,7 +84,7 @@ def run_one(args, alpha0, aoa):
     with open(args.base) as f:
         lines = absolutise_paths(f.read().splitlines(), os.path.dirname(os.path.abspath(args.base)))
     set_key(lines, "structure.alpha0_deg", repr(alpha0))
-    set_key(lines, "structure.initial_aoa_deg", repr(aoa))
+    set_key(lines, "structure.initial_pitch_deg", repr(aoa))
     set_key(lines, "output.directory", '"."')
     set_key(lines, "output.label", f'"sweep alpha_0 = {alpha0} deg, initial AoA = {aoa} deg"')
     for item in args.set:
@@ -134,7 +134,7 @@ def main():
                                      f"{s.get('alpha_deg'):.4f} deg" if s else ""), flush=True)
             results.append((a0, aoa, name, s, how))
     results.sort()
-    cols = ["alpha0_deg", "initial_aoa_deg", "lco_status", "lco_converged", "h_mm", "alpha_deg", "frequency_hz",
+    cols = ["alpha0_deg", "initial_pitch_deg", "lco_status", "lco_converged", "h_mm", "alpha_deg", "frequency_hz",
             "phase_deg", "mean_cl", "mean_cm", "mean_alpha_deg", "cycles", "t", "stop_reason"]
     with open(os.path.join(args.out, "sweep.csv"), "w", newline="") as f:
         w = csv.writer(f)

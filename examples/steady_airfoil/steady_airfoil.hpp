@@ -53,6 +53,7 @@ struct SteadyAirfoilConfig {
   int sweeps = 1;        ///< implicit: symmetric sweeps per iteration
   bool roe_lhs = true;   ///< implicit: Roe-type |A| in the left-hand side (solver.lhs = "roe")
   bool cache_lines = false;  ///< implicit: keep the line systems for the backward half sweep (same result, faster)
+  Index lhs_every = 1;  ///< implicit: rebuild the left-hand side every this many iterations (and when the CFL changes)
   Index max_iterations = 50000;
   Real residual_drop_orders = 8;
   Index stall_iterations = 5000;  ///< stop when the residual has no new minimum for this many iterations (0: never)

@@ -56,7 +56,7 @@ std::string write_case(const std::string& name, const std::string& text) {
 /// inner tolerance: a fast run that still exercises flow, structure, coupling and grid motion.
 ex::Lco2dConfig tiny_case(const std::string& out, Real t_end) {
   const std::string text = "[geometry]\ncoordinates = \"" + test_support::nlr7301_path() +
-                           "\"\n[grid]\nni = 65\nnj = 33\nblocks = [2, 1]\n[structure]\ninitial_aoa_deg = 1.0\n"
+                           "\"\n[grid]\nni = 65\nnj = 33\nblocks = [2, 1]\n[structure]\ninitial_pitch_deg = 1.0\n"
                            "[time]\ndt = 0.05\nmax_inner = 8\ncfl = 100\ncfl_ramp = 10\n[stop]\nt_end = " +
                            std::to_string(t_end) + "\n[output]\nevery = 0\ncheckpoint_every = 3\nplots = false\n";
   auto c = ex::load_lco2d_case(write_case("tiny.toml", text));
@@ -107,11 +107,89 @@ TEST_CASE("lco2d: keeping the line systems (time.cache_lines) changes nothing", 
   auto kept = tiny_case("lines_kept", 0.2);
   auto plain = tiny_case("lines_plain", 0.2);
   REQUIRE(kept.cache_lines);  // the default
+  kept.lhs_every = 1;         // the line systems kept within an iteration only
   plain.cache_lines = false;
+  plain.lhs_every = 1;
   REQUIRE(ex::run_lco2d(kept).steps == 4);
   REQUIRE(ex::run_lco2d(plain).steps == 4);
   CHECK(slurp(scratch() / "lines_kept" / "history.csv") == slurp(scratch() / "lines_plain" / "history.csv"));
   CHECK(slurp(scratch() / "lines_kept" / "checkpoint.bin") == slurp(scratch() / "lines_plain" / "checkpoint.bin"));
+}
+
+namespace {
+/// The rows of a history.csv as numbers (header skipped).
+std::vector<std::vector<Real>> history_rows(const std::filesystem::path& p) {
+  std::istringstream in(slurp(p));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<Real>> rows;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string cell;
+    rows.emplace_back();
+    while (std::getline(row, cell, ',')) rows.back().push_back(std::stod(cell));
+  }
+  return rows;
+}
+}  // namespace
+
+TEST_CASE("lco2d: a free-stream angle of attack is its incidence added to alpha_0 and the pitch",
+          "[regression][lco2d]") {
+  // flow.aoa_deg = x rotates the airfoil by x on top of alpha, the springs see alpha alone: the
+  // same equations as alpha_0 + x and an initial pitch + x without it (to round-off: alpha - alpha_0
+  // is formed from other numbers). Columns: step,t,h,h_mm,alpha_deg,cl,cd,cm
+  auto with_aoa = tiny_case("aoa_free_stream", 0.2);
+  with_aoa.aoa_deg = 0.5;
+  auto shifted = tiny_case("aoa_shifted", 0.2);
+  shifted.alpha0_deg += 0.5;
+  shifted.initial_pitch_deg += 0.5;
+  REQUIRE(ex::run_lco2d(with_aoa).steps == 4);
+  REQUIRE(ex::run_lco2d(shifted).steps == 4);
+  const auto a = history_rows(scratch() / "aoa_free_stream" / "history.csv");
+  const auto b = history_rows(scratch() / "aoa_shifted" / "history.csv");
+  REQUIRE(a.size() == 4);
+  REQUIRE(b.size() == 4);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    INFO("step " << k + 1);
+    CHECK(std::abs(a[k][2] - b[k][2]) < 1e-9 * std::abs(b[k][2]) + 1e-14);  // h
+    CHECK(std::abs(a[k][4] + 0.5 - b[k][4]) < 1e-9);                        // alpha + aoa
+    CHECK(std::abs(a[k][5] - b[k][5]) < 1e-8);                              // c_l
+    CHECK(std::abs(a[k][7] - b[k][7]) < 1e-8);                              // c_m
+  }
+  // and the incidence does something: without it the loads differ
+  auto none = tiny_case("aoa_none", 0.2);
+  REQUIRE(ex::run_lco2d(none).steps == 4);
+  const auto c = history_rows(scratch() / "aoa_none" / "history.csv");
+  CHECK(std::abs(c[3][5] - a[3][5]) > 1e-3);
+}
+
+TEST_CASE("lco2d: a left-hand side kept over inner iterations (time.lhs_every) reaches the same steps",
+          "[regression][lco2d]") {
+  // the LHS only steers the inner iteration: converged to the same tight criterion, the motion is
+  // the same to the criterion's level, and the kept LHS may take more inner iterations, not fail
+  auto tight = [](const std::string& out, Index every) {
+    auto c = tiny_case(out, 0.2);
+    c.max_inner = 200;
+    c.drop_orders = 9;
+    c.lhs_every = every;
+    return c;
+  };
+  const auto a = ex::run_lco2d(tight("lhs_every1", 1));
+  const auto b = ex::run_lco2d(tight("lhs_every5", 5));
+  REQUIRE(a.steps == 4);
+  REQUIRE(b.steps == 4);
+  const auto ha = history_rows(scratch() / "lhs_every1" / "history.csv");
+  const auto hb = history_rows(scratch() / "lhs_every5" / "history.csv");
+  REQUIRE(ha.size() == 4);
+  REQUIRE(hb.size() == 4);
+  for (std::size_t k = 0; k < ha.size(); ++k) {
+    INFO("step " << k + 1);
+    CHECK(std::abs(ha[k][2] - hb[k][2]) < 1e-9);  // h [chord]
+    CHECK(std::abs(ha[k][4] - hb[k][4]) < 1e-7);  // alpha [deg]
+    CHECK(std::abs(ha[k][5] - hb[k][5]) < 1e-6);  // c_l
+  }
+  // the iterates differ (the LHS was kept: not the same computation)
+  CHECK(slurp(scratch() / "lhs_every1" / "history.csv") != slurp(scratch() / "lhs_every5" / "history.csv"));
 }
 
 TEST_CASE("lco2d: a stop request leaves a checkpoint that continues exactly", "[regression][lco2d]") {
@@ -173,7 +251,7 @@ TEST_CASE("lco2d: the steady start begins the physical time from a converged ste
   auto rigid = [](const std::string& out, bool steady, Real t_end) {
     auto c = tiny_case(out, t_end);
     c.structure = ex::StructureKind::rigid;
-    c.initial_aoa_deg = 0.5;
+    c.initial_pitch_deg = 0.5;
     c.steady_start = steady;
     c.steady_drop_orders = 6;
     c.checkpoint_every = 0;
@@ -244,7 +322,7 @@ TEST_CASE("lco2d: the shipped case files load and say what their comments say", 
   CHECK(e.dt == 0.01);  // the paper's step
   CHECK(fast.dt == 0.04);
   CHECK(fast.alpha0_deg == e.alpha0_deg);
-  CHECK(fast.initial_aoa_deg == e.initial_aoa_deg);
+  CHECK(fast.initial_pitch_deg == e.initial_pitch_deg);
   CHECK(fast.airfoil.ni == e.airfoil.ni);
   CHECK(fast.airfoil.nj == e.airfoil.nj);
   CHECK(fast.airfoil.mach == e.airfoil.mach);
@@ -269,6 +347,12 @@ TEST_CASE("lco2d: bad case files name the key", "[regression][lco2d][case]") {
   CHECK(error_of("[motion]\nomega = 0.3\n").key() == "motion.omega");  // not with the 2-DOF structure
   CHECK(error_of("[startup]\nsteady_cfl = 20\n").key() == "startup.steady_cfl");  // not with the uniform start
   CHECK(error_of("[startup]\nfield = \"converged\"\n").key() == "startup.field");
+  // the renamed key says what it became
+  const auto renamed = error_of("[structure]\ninitial_aoa_deg = 0.05\n");
+  CHECK(renamed.key() == "structure.initial_aoa_deg");
+  CHECK_THAT(renamed.what(), Catch::Contains("flow.aoa_deg") && Catch::Contains("structure.initial_pitch_deg"));
+  CHECK(error_of("[time]\nlhs_every = 3\ncache_lines = false\n").key() == "time.lhs_every");
+  CHECK(error_of("[time]\nlhs_every = 0\n").key() == "time.lhs_every");
 }
 
 TEST_CASE("lco2d: docs/cases.md holds the driver's key table", "[regression][lco2d][case]") {

@@ -3,6 +3,7 @@
 // flow gives zero lift, and local time stepping drives the residual down.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <vector>
 
 #include "hilde/flux/low_diffusion_ecusp.hpp"
 #include "hilde/reconstruction/weno5.hpp"
@@ -64,4 +65,32 @@ TEST_CASE("symmetric flow has zero lift and moment; the residual falls with loca
       }
   CHECK(pairs == 48);
   CHECK(asym < 1e-10);
+}
+
+TEST_CASE("a left-hand side kept over implicit iterations (lhs_every) converges to the same steady state",
+          "[regression][multiblock][implicit]") {
+  // the LHS steers the iteration only: rebuilt every iteration or every 4th (and at every change
+  // of the ramp's CFL), both runs reach the same converged state; the kept one is not the same
+  // computation (its iterates differ)
+  auto run = [](Index every, std::vector<Real>& l2) {
+    Solver s(ellipse_blocks(48, 24, {2, 2}), free_stream(0.02));
+    solver::ImplicitOptions io;
+    io.cfl = 50;
+    io.cfl_ramp = 10;
+    io.cache_lines = true;
+    io.lhs_every = every;
+    for (int it = 0; it < 400; ++it) l2.push_back(s.implicit_pseudo_step(io).l2);
+    return s.forces(1.0, 0.25, 0.0);
+  };
+  std::vector<Real> a, b;
+  const auto fa = run(1, a);
+  const auto fb = run(4, b);
+  INFO("drop " << a.back() / a.front() << " (every iteration), " << b.back() / b.front() << " (every 4th)");
+  CHECK(a.back() < 1e-9 * a.front());
+  CHECK(b.back() < 1e-9 * b.front());
+  CHECK(std::abs(fa.cl - fb.cl) < 1e-9);
+  CHECK(std::abs(fa.cm - fb.cm) < 1e-9);
+  CHECK(std::abs(fa.cd - fb.cd) < 1e-9);
+  CHECK(a[5] == b[5]);    // the ramp rebuilds every iteration: the same iterates
+  CHECK(a[20] != b[20]);  // after it the kept LHS gives other iterates
 }

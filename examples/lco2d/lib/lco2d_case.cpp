@@ -32,6 +32,11 @@ Lco2dConfig read_lco2d_case(io::CaseFile& cf) {
   a.t_inf = cf.real("flow.t_inf", io::Range{.low = 50, .high = 2000}, 273.0,
                     "free-stream static temperature for Sutherland's law and the dimensional output [K]");
   a.gamma = cf.real("flow.gamma", io::Range{.low = 1, .high = 2, .open_low = true}, 1.4, "ratio of specific heats [-]");
+  c.aoa_deg = cf.real("flow.aoa_deg", io::Range::closed(-20, 20), 0.0,
+                      "free-stream angle of attack: a fixed incidence of the airfoil to the free stream on top of its "
+                      "pitch, for the whole run (incidence = flow.aoa_deg + alpha(t); lift and plunge normal to the "
+                      "free stream). The reading of the paper's 'initial AoA' its tables support (docs/cases.md, "
+                      "\"Initial AoA\") [deg]");
   read_airfoil_grid_keys(cf, a);
   // [scheme]
   const std::string flux = cf.string_choice("scheme.flux", {"lde", "roe"}, "lde",
@@ -43,7 +48,7 @@ Lco2dConfig read_lco2d_case(io::CaseFile& cf) {
   const std::string model =
       cf.string_choice("structure.model", {"2dof", "prescribed", "rigid"}, "2dof",
                        "2dof: the pitch/plunge typical section (eq. 42-45); prescribed: harmonic motion of "
-                       "[motion]; rigid: fixed at structure.initial_aoa_deg and structure.initial_h [-]");
+                       "[motion]; rigid: fixed at structure.initial_pitch_deg and structure.initial_h [-]");
   c.structure = model == "2dof" ? StructureKind::pitch_plunge
                 : model == "prescribed" ? StructureKind::prescribed
                                         : StructureKind::rigid;
@@ -70,9 +75,15 @@ Lco2dConfig read_lco2d_case(io::CaseFile& cf) {
                            "edge [x/c]");
   c.alpha0_deg = cf.real("structure.alpha0_deg", io::Range::closed(-20, 20), 0.75,
                          "alpha_0, the wind-off pitch angle (the springs' neutral position) [deg]");
-  c.initial_aoa_deg = cf.real("structure.initial_aoa_deg", io::Range::closed(-20, 20), 0.05,
-                              "pitch angle at t = 0 (the 'initial AoA' of the paper's Tables 2-3); the free stream "
-                              "is along +x, the initial field is set by startup.field [deg]");
+  c.initial_pitch_deg = cf.real("structure.initial_pitch_deg", io::Range::closed(-20, 20), 0.05,
+                                "pitch angle alpha at t = 0, at rest (the driver's first reading of the paper's "
+                                "'initial AoA'; see flow.aoa_deg for the other); the initial field is set by "
+                                "startup.field [deg]");
+  if (cf.present("structure.initial_aoa_deg"))
+    cf.fail("structure.initial_aoa_deg",
+            "was renamed: the paper's 'initial AoA' is either an initial pitch (structure.initial_pitch_deg, what "
+            "this key meant) or a free-stream angle of attack that stays (flow.aoa_deg); docs/cases.md, \"Initial "
+            "AoA\"");
   c.initial_h = cf.real("structure.initial_h", io::Range::closed(-1, 1), 0.0, "plunge at t = 0, positive up [chord]");
   c.full_coupling = cf.string_choice("structure.coupling", {"full", "loose"}, "full",
                                      "full: the structure inside every pseudo iteration (the paper's); loose: once "
@@ -81,7 +92,7 @@ Lco2dConfig read_lco2d_case(io::CaseFile& cf) {
                                   "max-norm of the structural residual that ends a physical step (with the flow "
                                   "criterion) [-]");
   if (c.structure == StructureKind::prescribed)
-    for (const char* k : {"structure.initial_aoa_deg", "structure.initial_h"})
+    for (const char* k : {"structure.initial_pitch_deg", "structure.initial_h"})
       if (cf.present(k)) cf.fail(k, "does not apply to structure.model = \"prescribed\" (the motion sets the pose)");
   if (c.structure != StructureKind::pitch_plunge)
     for (const char* k : {"structure.x_alpha", "structure.r_alpha", "structure.delta_alpha", "structure.delta_h",
@@ -113,9 +124,12 @@ Lco2dConfig read_lco2d_case(io::CaseFile& cf) {
                          "startup.field = \"steady\": CFL after the ramp (from 1) [-]");
   c.steady_cfl_ramp = cf.integer("startup.steady_cfl_ramp", io::IntRange::closed(0, 1000000), 100,
                                  "startup.field = \"steady\": iterations of the geometric CFL ramp [-]");
+  c.steady_lhs_every = cf.integer("startup.steady_lhs_every", io::IntRange::closed(1, 100000), 1,
+                                  "startup.field = \"steady\": rebuild the implicit left-hand side every this many "
+                                  "pseudo iterations and when the CFL changes (as time.lhs_every) [-]");
   if (!c.steady_start)
     for (const char* k : {"startup.steady_max_iterations", "startup.steady_drop_orders", "startup.steady_cfl",
-                          "startup.steady_cfl_ramp"})
+                          "startup.steady_cfl_ramp", "startup.steady_lhs_every"})
       if (cf.present(k)) cf.fail(k, "applies to startup.field = \"steady\" only");
   // [motion]
   c.pitch_mean_deg = cf.real("motion.pitch_mean_deg", io::Range::closed(-20, 20), 0.0,
@@ -148,6 +162,12 @@ Lco2dConfig read_lco2d_case(io::CaseFile& cf) {
                           "orders of the L2 criterion [-]");
   c.max_norm = cf.real("time.max_norm", io::Range{.low = 0, .high = 1, .open_low = true}, 1e-6,
                        "bound of the max-norm criterion [-]");
+  c.loads_tolerance = cf.real("time.loads_tolerance", io::Range::closed(0, 1), 0.0,
+                              "full coupling: a step may also end when c_l and c_m changed by less than this between "
+                              "two inner iterations (with structure.tolerance), before the flow criterion holds; 0: "
+                              "off (docs/performance.md, \"Loads criterion\") [-]");
+  if (c.loads_tolerance > 0 && (c.structure != StructureKind::pitch_plunge || !c.full_coupling))
+    cf.fail("time.loads_tolerance", "applies to structure.model = \"2dof\" with structure.coupling = \"full\" only");
   c.cfl = cf.real("time.cfl", io::Range{.low = 0, .high = 1e8, .open_low = true}, 1000.0,
                   "pseudo-time CFL after the ramp (1000: half the inner iterations of 100 on Case E, "
                   "docs/validation.md) [-]");
@@ -160,6 +180,15 @@ Lco2dConfig read_lco2d_case(io::CaseFile& cf) {
   c.cache_lines = cf.boolean("time.cache_lines", true,
                              "keep each line's block system from the forward for the backward half sweep: the same "
                              "result bit for bit, 1.16x faster per step on Case E (193 x 97), 1 kB more memory per cell [-]");
+  c.lhs_every = cf.integer("time.lhs_every", io::IntRange::closed(1, 100000), c.cache_lines ? 100 : 1,
+                           "rebuild the implicit left-hand side (local steps, face blocks, line factors) every this "
+                           "many inner iterations and whenever the pseudo CFL changes; in between only the "
+                           "right-hand side is re-formed. Default 100 (with time.cache_lines; else 1): once per "
+                           "physical step after the CFL ramp, 2x faster per step on Case E with the same inner "
+                           "iterations and motion (docs/performance.md, \"Frozen left-hand side\"); 1: every "
+                           "iteration. More than 1 needs time.cache_lines [-]");
+  if (c.lhs_every > 1 && !c.cache_lines)
+    cf.fail("time.lhs_every", "a left-hand side kept over iterations needs time.cache_lines = true");
   // [stop]
   c.t_end = cf.real("stop.t_end", io::Range{.low = 0, .high = 1e7, .open_low = true}, 2000.0,
                     "stop at this time at the latest [c/U_inf]");
@@ -200,7 +229,7 @@ Lco2dConfig default_lco2d_config() {
   io::CaseFile cf = io::CaseFile::from_string("", "<built-in default case>");
   Lco2dConfig c = read_lco2d_case(cf);
   cf.finish();
-  c.label = "Case E (M = 0.768, initial AoA 0.05 deg, alpha_0 = 0.75 deg)";
+  c.label = "Case E (M = 0.768, initial pitch 0.05 deg, alpha_0 = 0.75 deg)";
   return c;
 }
 
@@ -234,7 +263,8 @@ void add_lco2d_summary(io::Summary& s, const Lco2dConfig& cfg, const Lco2dResult
   s.set("structure", structure_kind_key(cfg.structure));
   s.set("coupling", cfg.full_coupling ? "full" : "loose");
   s.set("alpha0_deg", cfg.alpha0_deg);
-  s.set("initial_aoa_deg", cfg.initial_aoa_deg);
+  s.set("initial_pitch_deg", cfg.initial_pitch_deg);
+  s.set("aoa_deg", cfg.aoa_deg);
   s.set("ni", static_cast<long long>(cfg.airfoil.ni));
   s.set("nj", static_cast<long long>(cfg.airfoil.nj));
   s.set("cells", static_cast<long long>(r.cells));

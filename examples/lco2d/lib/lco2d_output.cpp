@@ -24,7 +24,9 @@ std::string fingerprint(const Lco2dConfig& c, Index cells) {
                      c.omega_alpha, c.omega_h, c.mu, c.startup_steps) +
          (c.steady_start ? fmt::format(" start=steady({},{:.17g},{:.17g},{})", c.steady_max_iterations,
                                        c.steady_drop_orders, c.steady_cfl, c.steady_cfl_ramp)
-                         : std::string());
+                         : std::string()) +
+         // a fixed incidence enters only when set, so the checkpoints of earlier versions still match
+         (c.aoa_deg != 0 ? fmt::format(" aoa={:.17g}", c.aoa_deg) : std::string());
 }
 
 solver::DualTimeOptions dual_time_options(const Lco2dConfig& c) {
@@ -47,6 +49,7 @@ solver::ImplicitOptions implicit_options(const Lco2dConfig& c) {
   io.cfl_ramp = c.cfl_ramp;
   io.sweeps = c.sweeps;
   io.cache_lines = c.cache_lines;
+  io.lhs_every = c.lhs_every;
   return io;
 }
 

@@ -50,6 +50,7 @@ void steady_start(Solver& s, const mesh::RigidMotion<2>& still, const Lco2dConfi
   so.cfl_start = std::min<Real>(1, cfg.steady_cfl);
   so.cfl_ramp = cfg.steady_cfl_ramp;
   so.cache_lines = cfg.cache_lines;
+  so.lhs_every = cfg.steady_lhs_every;
   Real first = 0, res = 0;
   Index it = 0;
   bool converged = false;
@@ -122,10 +123,12 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
   coupling::CouplingOptions co;
   co.mode = cfg.full_coupling ? coupling::Coupling::full : coupling::Coupling::loose;
   co.structure_tolerance = cfg.structure_tolerance;
+  co.loads_tolerance = cfg.loads_tolerance;
   co.elastic_axis_x = pb.x_ref;
   co.elastic_axis_y = pb.y_ref;
   co.chord = pb.chord;
-  const structure::Pose initial{.h = cfg.initial_h, .alpha = cfg.initial_aoa_deg * deg, .h_dot = 0, .alpha_dot = 0};
+  co.incidence = cfg.aoa_deg * deg;
+  const structure::Pose initial{.h = cfg.initial_h, .alpha = cfg.initial_pitch_deg * deg, .h_dot = 0, .alpha_dot = 0};
   PitchPlunge2Dof elastic(par, cfg.alpha0_deg * deg, initial);
   {
     const auto w = elastic.wind_off_frequencies();
@@ -133,7 +136,7 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
     r.wind_off_frequency_2 = w[1];
   }
   PrescribedMotion forced(prescribed_motion_parameters(cfg));
-  Rigid rigid(cfg.initial_h, cfg.initial_aoa_deg * deg);
+  Rigid rigid(cfg.initial_h, cfg.initial_pitch_deg * deg);
   coupling::FluidStructure<Solver, PitchPlunge2Dof> c_elastic(s, elastic, co);
   coupling::FluidStructure<Solver, PrescribedMotion> c_forced(s, forced, co);
   coupling::FluidStructure<Solver, Rigid> c_rigid(s, rigid, co);

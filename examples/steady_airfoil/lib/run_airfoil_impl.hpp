@@ -143,6 +143,7 @@ AirfoilSolution solve_with(const AirfoilProblem& pb, const SteadyAirfoilConfig& 
         io.sweeps = cfg.sweeps;
         io.roe_lhs = cfg.roe_lhs;
         io.cache_lines = cfg.cache_lines;
+        io.lhs_every = cfg.lhs_every;
         res = s.implicit_pseudo_step(io).l2;
       } else {
         res = s.pseudo_step();
@@ -202,6 +203,7 @@ AirfoilSolution solve_with(const AirfoilProblem& pb, const SteadyAirfoilConfig& 
     io.sweeps = cfg.sweeps;
     io.roe_lhs = cfg.roe_lhs;
     io.cache_lines = cfg.cache_lines;
+    io.lhs_every = cfg.lhs_every;
     const auto tu = clock::now();
     s.start_physical_time();
     Index total = 0;

@@ -144,8 +144,15 @@ SteadyAirfoilConfig read_steady_airfoil_case(io::CaseFile& cf) {
                              "implicit: keep each line's block system from the forward for the backward half sweep: "
                              "the same result bit for bit, faster (lco2d: 1.16x per step), about 1 kB more memory "
                              "per cell (2D RANS) [-]");
+  c.lhs_every = cf.integer("solver.lhs_every", io::IntRange::closed(1, 100000000), 1,
+                           "implicit: rebuild the left-hand side (local steps, face blocks, line factors) every this "
+                           "many iterations and when the CFL changes; in between only the right-hand side is "
+                           "re-formed. Needs solver.cache_lines = true. 1: every iteration [-]");
+  if (c.lhs_every > 1 && !c.cache_lines)
+    cf.fail("solver.lhs_every", "a left-hand side kept over iterations needs solver.cache_lines = true");
   if (!c.implicit)
-    for (const char* k : {"solver.cfl_start", "solver.cfl_ramp", "solver.sweeps", "solver.lhs", "solver.cache_lines"})
+    for (const char* k : {"solver.cfl_start", "solver.cfl_ramp", "solver.sweeps", "solver.lhs", "solver.cache_lines",
+                          "solver.lhs_every"})
       if (cf.present(k)) cf.fail(k, "applies to solver.method = \"implicit\" only");
   c.max_iterations = cf.integer("solver.max_iterations", io::IntRange::closed(1, 100000000), 50000,
                                 "largest number of pseudo-time iterations [-]");

@@ -36,6 +36,16 @@ struct CouplingOptions {
   Index structure_max_iterations = 100;  ///< loose mode: cap of the structural iterations per step
   Real elastic_axis_x = 0.25, elastic_axis_y = 0;  ///< rotation point in the reference grid
   Real chord = 1;  ///< reference length of the coefficients
+  /// A fixed incidence of the airfoil to the free stream on top of the structure's pitch [rad]:
+  /// the grid is rotated by incidence + alpha about the elastic axis, while the structure (its
+  /// springs, alpha_0) sees alpha alone. The free stream stays along +x, so lift, drag and the
+  /// plunge stay normal and parallel to it (a free-stream angle of attack; lco2d flow.aoa_deg).
+  Real incidence = 0;
+  /// Full coupling: a physical step may also end when the loads have settled, i.e. c_l and c_m
+  /// changed by less than this between two successive inner iterations (with the structural
+  /// criterion and at least min_inner iterations), whether or not the flow criterion holds yet. The
+  /// motion depends on the flow through these two numbers only. 0: off (the flow criterion alone).
+  Real loads_tolerance = 0;
   void validate() const {
     require(std::isfinite(structure_tolerance) && structure_tolerance > 0,
             "CouplingOptions: structure_tolerance must be > 0, got " + std::to_string(structure_tolerance));
@@ -43,12 +53,16 @@ struct CouplingOptions {
     require(std::isfinite(elastic_axis_x) && std::isfinite(elastic_axis_y),
             "CouplingOptions: the elastic axis must be finite");
     require(std::isfinite(chord) && chord > 0, "CouplingOptions: chord must be > 0, got " + std::to_string(chord));
+    require(std::isfinite(incidence), "CouplingOptions: incidence must be finite");
+    require(std::isfinite(loads_tolerance) && loads_tolerance >= 0,
+            "CouplingOptions: loads_tolerance must be >= 0, got " + std::to_string(loads_tolerance));
   }
 };
 
 /// What one coupled physical step did.
 struct StepReport {
   solver::DualTimeReport flow;   ///< inner iterations and flow norms (converged: both criteria)
+  bool loads_settled = false;    ///< the step ended on CouplingOptions::loads_tolerance
   Real structure_residual = 0;   ///< max-norm of the last structural residual
   Index structure_iterations = 0;
 };
@@ -97,18 +111,25 @@ class FluidStructure {
       place();
     }
     m_flow.begin_physical_step(dto);
+    decltype(m_forces) last{};  // the loads of the previous inner iteration (loads_tolerance)
     for (Index m = 0; m < dto.max_inner; ++m) {
       const solver::ResidualNorms r = m_flow.inner_iteration(io, m);
       rep.flow.add(r);
-      bool structure_done = true;
+      bool structure_done = true, settled = false;
       if (St::dynamic && m_options.mode == Coupling::full) {
-        rep.structure_residual = m_structure.pseudo_iteration(loads_of(current_forces()));
+        const auto f = current_forces();
+        if (m_options.loads_tolerance > 0 && m > 0)
+          settled = std::abs(f.cl - last.cl) < m_options.loads_tolerance &&
+                    std::abs(f.cm - last.cm) < m_options.loads_tolerance;
+        last = f;
+        rep.structure_residual = m_structure.pseudo_iteration(loads_of(f));
         ++rep.structure_iterations;
         place();
         structure_done = rep.structure_residual <= m_options.structure_tolerance;
       }
-      if (m + 1 >= dto.min_inner && dto.satisfied(rep.flow.first_l2, r) && structure_done) {
+      if (m + 1 >= dto.min_inner && (dto.satisfied(rep.flow.first_l2, r) || settled) && structure_done) {
         rep.flow.converged = true;
+        rep.loads_settled = !dto.satisfied(rep.flow.first_l2, r);
         break;
       }
     }
@@ -127,9 +148,10 @@ class FluidStructure {
   }
   [[nodiscard]] const CouplingOptions& options() const { return m_options; }
 
-  /// The rigid grid motion of a pose: pitch about the elastic axis, then plunge.
+  /// The rigid grid motion of a pose: pitch (plus the fixed incidence) about the elastic axis,
+  /// then plunge.
   [[nodiscard]] mesh::RigidMotion<2> motion_of(const structure::Pose& p) const {
-    return mesh::pitch_plunge(p.alpha, p.h, p.alpha_dot, p.h_dot,
+    return mesh::pitch_plunge(p.alpha + m_options.incidence, p.h, p.alpha_dot, p.h_dot,
                               Eigen::Matrix<Real, 2, 1>(m_options.elastic_axis_x, m_options.elastic_axis_y));
   }
 

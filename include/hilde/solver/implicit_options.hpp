@@ -30,6 +30,14 @@ struct ImplicitOptions {
   /// cell (2D RANS: 1 kB); 1.16x faster per step of the 2D RANS LCO case (docs/performance.md).
   /// LineGaussSeidel::cache.
   bool cache_lines = false;
+  /// Rebuild the left-hand side (local pseudo steps, face dissipation blocks, boundary Jacobians,
+  /// the line factors) only every `lhs_every`-th iteration, and whenever the pseudo CFL changes
+  /// (the ramp), a physical step begins or a step is restored; the iterations in between re-form
+  /// only the right-hand side and substitute it into the kept line factors (cache_lines). The
+  /// left-hand side only steers the iteration: a converged state is the same, the iterates are
+  /// not. 1 (the default): rebuilt at every iteration, as before. docs/performance.md, "Frozen
+  /// left-hand side".
+  Index lhs_every = 1;
 
   void validate() const {
     require(std::isfinite(cfl) && cfl > 0, "ImplicitOptions: cfl must be > 0, got " + std::to_string(cfl));
@@ -43,6 +51,16 @@ struct ImplicitOptions {
             "ImplicitOptions: jacobian_scale must be >= 1, got " + std::to_string(jacobian_scale));
     require(std::isfinite(entropy_fix) && entropy_fix > 0 && entropy_fix <= 1,
             "ImplicitOptions: entropy_fix must be in (0, 1], got " + std::to_string(entropy_fix));
+    require(lhs_every >= 1, "ImplicitOptions: lhs_every must be >= 1, got " + std::to_string(lhs_every));
+    require(lhs_every == 1 || cache_lines,
+            "ImplicitOptions: lhs_every = " + std::to_string(lhs_every) +
+                " keeps the line factors between iterations, which needs cache_lines = true");
+  }
+
+  /// Whether two option sets build the same left-hand side at the same CFL.
+  [[nodiscard]] bool same_lhs(const ImplicitOptions& o) const {
+    return roe_lhs == o.roe_lhs && entropy_fix == o.entropy_fix && jacobian_scale == o.jacobian_scale &&
+           line_axis == o.line_axis && cache_lines == o.cache_lines;
   }
 
   /// CFL of pseudo iteration m (0-based): cfl_start (cfl/cfl_start)^(m/cfl_ramp), then cfl.

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <vector>
 
@@ -31,6 +32,23 @@ struct ImplicitWorkspace {
   std::vector<LineGaussSeidel<D, Gas>> lgs;
   std::vector<std::array<std::array<std::vector<Block>, 2>, D>> bc_jac;  ///< [block][axis][side][cell]
 
+  /// Whether the next iteration, at pseudo CFL `cfl` with options io, rebuilds the left-hand side
+  /// (ImplicitOptions::lhs_every): when none is kept, the CFL or the options differ from those it
+  /// was built with, or it has served io.lhs_every iterations. Counts the iteration.
+  bool begin_iteration(const ImplicitOptions& io, Real cfl) {
+    if (m_lhs_valid && cfl == m_lhs_cfl && m_lhs_age < io.lhs_every && io.same_lhs(m_lhs_io)) {
+      ++m_lhs_age;
+      return false;
+    }
+    m_lhs_valid = true;
+    m_lhs_cfl = cfl;
+    m_lhs_age = 1;
+    m_lhs_io = io;
+    return true;
+  }
+  /// The kept left-hand side no longer serves (a new physical step, a restored state).
+  void invalidate_lhs() { m_lhs_valid = false; }
+
   /// Allocates the fields for the blocks of bs (once; nothing when they are there).
   template <class C>
   void ensure(const BlockSet<D, C>& bs, int ghosts) {
@@ -41,6 +59,8 @@ struct ImplicitWorkspace {
     dq.clear();
     radii.clear();
     lgs.assign(std::size_t(nl), LineGaussSeidel<D, Gas>{});
+    // sized here, serially: update_boundary_jacobians runs on the blocks' threads
+    bc_jac.assign(std::size_t(nl), {});
     for (const auto& geo : bs.geometry()) {
       rhs.emplace_back(geo.cells(), 0, n_vars);
       diag.emplace_back(geo.cells(), 0, n_vars);
@@ -58,13 +78,14 @@ struct ImplicitWorkspace {
   }
 
   /// Linearised boundary conditions of local block l (boundary_ghost_jacobian for every cell next
-  /// to a physical side of state u); interface sides get none (their ghosts are the halo).
+  /// to a physical side of state u); interface sides get none (their ghosts are the halo). Called
+  /// for the local blocks side by side on threads: touches block l's entry only (ensure() first).
   template <int S, class C>
   void update_boundary_jacobians(const BlockSet<D, C>& bs, const std::vector<Field>& u, const BoundaryKernels<D, S>& kernels,
                                  const Gas& gas, Index l) {
     using CellIndex = std::array<Index, D>;
     const auto ls = std::size_t(l);
-    if (bc_jac.size() != u.size()) bc_jac.resize(u.size());
+    assert(bc_jac.size() == u.size());  // ensure() sized it
     const auto& geo = bs.geometry(l);
     const auto n = geo.cells();
     const auto& sides = bs.sides(l);
@@ -113,6 +134,12 @@ struct ImplicitWorkspace {
         });
       }
   }
+
+ private:
+  bool m_lhs_valid = false;
+  Real m_lhs_cfl = 0;
+  Index m_lhs_age = 0;
+  ImplicitOptions m_lhs_io;
 };
 
 }  // namespace hilde::solver

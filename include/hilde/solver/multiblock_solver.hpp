@@ -118,6 +118,7 @@ class MultiBlockSolver {
   // --- state ---------------------------------------------------------------------------------
   void set_uniform(const Primitive& w) {
     const Conserved q = m_gas.to_conserved(w);
+    m_implicit.invalidate_lhs();
     for (auto& f : m_u)
       for_each_cell<D>(f.cells(), [&](const CellIndex& i) { Eigen::Map<Conserved>(f.cell(i)) = q; });
   }
@@ -230,6 +231,7 @@ class MultiBlockSolver {
   /// the state at the start of the step (over all ranks). Throws NonPhysicalState (state
   /// restored) on failure, on every rank alike. Collective.
   Real pseudo_step() {
+    m_implicit.invalidate_lhs();  // the local steps change
     update_time_steps();
     Real rms = 0;
     bool first = true;
@@ -307,6 +309,7 @@ class MultiBlockSolver {
     m_bdf = dto.bdf2 && !m_qnm1.empty() ? std::array<Real, 3>{1.5, 2.0, 0.5} : std::array<Real, 3>{1.0, 1.0, 0.0};
     m_physical_dt = dto.dt;
     m_in_step = true;
+    m_implicit.invalidate_lhs();
   }
   /// Inner iteration m (from 0) of the current physical step: one implicit pseudo iteration of
   /// eq. 41 at the pseudo CFL io.cfl_at(m); returns the norms of its right-hand side before the
@@ -321,6 +324,7 @@ class MultiBlockSolver {
     require(m_in_step && !m_qn.empty(), "MultiBlockSolver::abandon_physical_step: no physical step begun");
     m_u = m_qn;
     m_in_step = false;
+    m_implicit.invalidate_lhs();
   }
   /// Ends the current physical step: the state becomes level n+1, the time advances.
   void end_physical_step() {
@@ -360,6 +364,7 @@ class MultiBlockSolver {
     m_steps = t.steps;
     m_iterations = t.iterations;
     m_in_step = false;
+    m_implicit.invalidate_lhs();
   }
 
   // --- moving grid ------------------------------------------------------------------------------
@@ -411,23 +416,26 @@ class MultiBlockSolver {
   /// m_bdf and m_physical_dt against m_qn, m_qnm1 (eq. 41).
   ResidualNorms implicit_iteration(const ImplicitOptions& io, Real cfl, bool unsteady) {
     residual(m_u, m_k);  // also fills every ghost of m_u
-    update_time_steps(cfl);
     const Index nl = local_blocks();
     auto& w = m_implicit;
     w.ensure(m_blocks, ghosts);
+    const bool rebuild = w.begin_iteration(io, cfl);  // else the kept LHS (io.lhs_every)
+    if (rebuild) update_time_steps(cfl);
     const Real a0 = m_bdf[0], a1 = m_bdf[1], a2 = m_bdf[2], idt = unsteady ? 1.0 / m_physical_dt : 0.0;
     std::vector<Real> sums(std::size_t(nl), 0.0), maxes(std::size_t(nl), 0.0);
     for_each_local_block([&](Index l) {
       const auto ls = std::size_t(l);
       const auto& geo = m_blocks.geometry(l);
-      auto& r = w.radii[ls];
-      r.fill(0.0);
-      if (!io.roe_lhs) add_inviscid_face_radii<D>(m_u[ls], geo, m_gas, io.jacobian_scale, r);
-      w.lgs[ls].roe = io.roe_lhs;
-      w.lgs[ls].delta = io.entropy_fix;
-      w.lgs[ls].cache = io.cache_lines;
-      if constexpr (P::viscous) add_viscous_face_radii(geo, m_u[ls], m_gas, m_physics, m_viscous, ls, r);
-      w.lgs[ls].prepare(m_u[ls], geo, r, m_gas);  // the faces' dissipation blocks, once for all sweeps
+      if (rebuild) {
+        auto& r = w.radii[ls];
+        r.fill(0.0);
+        if (!io.roe_lhs) add_inviscid_face_radii<D>(m_u[ls], geo, m_gas, io.jacobian_scale, r);
+        w.lgs[ls].roe = io.roe_lhs;
+        w.lgs[ls].delta = io.entropy_fix;
+        w.lgs[ls].cache = io.cache_lines;
+        if constexpr (P::viscous) add_viscous_face_radii(geo, m_u[ls], m_gas, m_physics, m_viscous, ls, r);
+        w.lgs[ls].prepare(m_u[ls], geo, r, m_gas);  // the faces' dissipation blocks, once for all sweeps
+      }
       Real s = 0, mx = 0;
       for_each_cell<D>(geo.cells(), [&](const CellIndex& i) {
         const Real v = geo.volume(i);
@@ -443,9 +451,10 @@ class MultiBlockSolver {
             rhs -= (a0 * q[c] - a1 * m_qn[ls].cell(i)[c] + a2 * qnm1) * idt;
           }
           b[c] = v * rhs;
-          d[c] = v * (1.0 / dtau + a0 * idt);
+          if (rebuild) d[c] = v * (1.0 / dtau + a0 * idt);
         }
-        if constexpr (P::turbulent) d[D + 2] -= v * m_viscous.source_jacobian[ls].cell(i)[0];
+        if constexpr (P::turbulent)
+          if (rebuild) d[D + 2] -= v * m_viscous.source_jacobian[ls].cell(i)[0];
         const Real rho_rhs = b[0] / v;
         s += rho_rhs * rho_rhs;
         mx = std::max(mx, std::abs(rho_rhs));
@@ -454,7 +463,7 @@ class MultiBlockSolver {
       maxes[ls] = mx;
       Field& dq = w.dq[ls];
       std::fill(dq.raw(), dq.raw() + dq.size(), 0.0);
-      w.update_boundary_jacobians(m_blocks, m_u, m_kernels, m_gas, l);
+      if (rebuild) w.update_boundary_jacobians(m_blocks, m_u, m_kernels, m_gas, l);
     });
     ResidualNorms norms;
     norms.l2 = std::sqrt(m_blocks.sum_by_block(sums) / static_cast<Real>(total_cells()));
@@ -482,6 +491,7 @@ class MultiBlockSolver {
       check_physical();
     } catch (...) {
       m_u = m_last_good;
+      m_implicit.invalidate_lhs();
       throw;
     }
     ++m_iterations;

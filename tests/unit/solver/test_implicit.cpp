@@ -252,6 +252,14 @@ TEST_CASE("implicit and dual-time options are validated", "[implicit]") {
   CHECK(dt.satisfied(1.0, {1.1e-4, 1e-9}));
   dt.criterion = solver::InnerCriterion::either;
   CHECK(dt.satisfied(1.0, {1.0, 1e-9}));
+  // a kept left-hand side needs the kept line systems
+  io = {};
+  io.lhs_every = 0;
+  CHECK_THROWS_WITH(io.validate(), Catch::Contains("lhs_every must be >= 1"));
+  io.lhs_every = 3;
+  CHECK_THROWS_WITH(io.validate(), Catch::Contains("needs cache_lines"));
+  io.cache_lines = true;
+  CHECK_NOTHROW(io.validate());
 }
 
 TEST_CASE("kept line systems (cache) give the same sweeps bit for bit", "[implicit]") {
