@@ -62,6 +62,7 @@ struct Lco2dConfig {
   bool cache_lines = true;  ///< keep the line systems for the backward half sweep (same result, faster)
   Index lhs_every = 100;    ///< rebuild the implicit left-hand side every this many inner iterations (and when the CFL changes)
   Index steady_lhs_every = 1;  ///< the same in the steady start
+  bool lhs_refactor = false;   ///< in the CFL ramp, refactor the kept blocks instead of rebuilding
   bool full_coupling = true;
   Real structure_tolerance = 1e-6;
   Real loads_tolerance = 0;  ///< full coupling: end a step also when c_l, c_m settled to this (0: off)

@@ -170,7 +170,7 @@ TEST_CASE("lco2d: a left-hand side kept over inner iterations (time.lhs_every) r
   auto tight = [](const std::string& out, Index every) {
     auto c = tiny_case(out, 0.2);
     c.max_inner = 200;
-    c.drop_orders = 9;
+    c.drop_orders = 6;
     c.lhs_every = every;
     return c;
   };
@@ -190,6 +190,23 @@ TEST_CASE("lco2d: a left-hand side kept over inner iterations (time.lhs_every) r
   }
   // the iterates differ (the LHS was kept: not the same computation)
   CHECK(slurp(scratch() / "lhs_every1" / "history.csv") != slurp(scratch() / "lhs_every5" / "history.csv"));
+
+  // the loads criterion ends the steps once c_l and c_m settled, before the 6 orders: fewer inner
+  // iterations, the same motion to the level of the tolerance
+  auto loads = tight("lhs_loads", 5);
+  loads.loads_tolerance = 1e-9;
+  const auto c = ex::run_lco2d(loads);
+  REQUIRE(c.steps == 4);
+  const auto hc = history_rows(scratch() / "lhs_loads" / "history.csv");
+  REQUIRE(hc.size() == 4);
+  INFO("inner iterations: " << b.inner_total << " (6 orders), " << c.inner_total << " (loads settled to 1e-9)");
+  CHECK(c.inner_total < b.inner_total);
+  for (std::size_t k = 0; k < hc.size(); ++k) {
+    INFO("step " << k + 1);
+    CHECK(std::abs(hb[k][2] - hc[k][2]) < 1e-9);  // h [chord]
+    CHECK(std::abs(hb[k][4] - hc[k][4]) < 1e-7);  // alpha [deg]
+    CHECK(std::abs(hb[k][5] - hc[k][5]) < 1e-7);  // c_l
+  }
 }
 
 TEST_CASE("lco2d: a stop request leaves a checkpoint that continues exactly", "[regression][lco2d]") {
@@ -353,6 +370,8 @@ TEST_CASE("lco2d: bad case files name the key", "[regression][lco2d][case]") {
   CHECK_THAT(renamed.what(), Catch::Contains("flow.aoa_deg") && Catch::Contains("structure.initial_pitch_deg"));
   CHECK(error_of("[time]\nlhs_every = 3\ncache_lines = false\n").key() == "time.lhs_every");
   CHECK(error_of("[time]\nlhs_every = 0\n").key() == "time.lhs_every");
+  CHECK(error_of("[structure]\ncoupling = \"loose\"\n[time]\nloads_tolerance = 1e-7\n").key() ==
+        "time.loads_tolerance");
 }
 
 TEST_CASE("lco2d: docs/cases.md holds the driver's key table", "[regression][lco2d][case]") {

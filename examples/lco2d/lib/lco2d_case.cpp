@@ -189,6 +189,11 @@ Lco2dConfig read_lco2d_case(io::CaseFile& cf) {
                            "iteration. More than 1 needs time.cache_lines [-]");
   if (c.lhs_every > 1 && !c.cache_lines)
     cf.fail("time.lhs_every", "a left-hand side kept over iterations needs time.cache_lines = true");
+  c.lhs_refactor = cf.boolean("time.lhs_refactor", false,
+                              "with time.lhs_every > 1: in the CFL ramp form only the line systems again from the "
+                              "kept Jacobians (cheaper ramp iterations; less robust in an impulsive start) "
+                              "(docs/performance.md, \"Frozen left-hand side\") [-]");
+  if (c.lhs_refactor && c.lhs_every == 1) cf.fail("time.lhs_refactor", "needs time.lhs_every > 1");
   // [stop]
   c.t_end = cf.real("stop.t_end", io::Range{.low = 0, .high = 1e7, .open_low = true}, 2000.0,
                     "stop at this time at the latest [c/U_inf]");

@@ -50,6 +50,7 @@ solver::ImplicitOptions implicit_options(const Lco2dConfig& c) {
   io.sweeps = c.sweeps;
   io.cache_lines = c.cache_lines;
   io.lhs_every = c.lhs_every;
+  io.lhs_refactor = c.lhs_refactor;
   return io;
 }
 

@@ -50,7 +50,26 @@ class BlockTridiagonal {
     back_substitute(m_inv, upper, b);
   }
 
-  /// The factors of the last solve(), row j: the inverse of its eliminated diagonal block, and
+  /// Factorises the system without a right-hand side (the same operations on the blocks as
+  /// solve()); then inverse_of_row(), multiplier_of_row() and substitute() as after solve().
+  /// `diag` is overwritten. Throws SingularBlock naming the row.
+  void factor(std::span<const Block> lower, std::span<Block> diag, std::span<const Block> upper) {
+    const std::size_t n = diag.size();
+    if (lower.size() != n || upper.size() != n)
+      throw std::invalid_argument("BlockTridiagonal::factor: lower, diag and upper must have the same length");
+    if (n == 0) return;
+    m_inv.resize(n);
+    m_lw.resize(n);
+    m_lw[0].setZero();
+    invert(0, diag[0]);
+    for (std::size_t j = 1; j < n; ++j) {
+      m_lw[j] = lower[j] * m_inv[j - 1];
+      diag[j].noalias() -= m_lw[j] * upper[j - 1];
+      invert(j, diag[j]);
+    }
+  }
+
+  /// The factors of the last solve() or factor(), row j: the inverse of its eliminated diagonal block, and
   /// the multiplier L_j D'_{j-1}^{-1} (zero for j = 0). With them, substitute() solves the same matrix
   /// for another right-hand side.
   [[nodiscard]] const Block& inverse_of_row(std::size_t j) const { return m_inv[j]; }

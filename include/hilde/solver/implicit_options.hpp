@@ -38,6 +38,11 @@ struct ImplicitOptions {
   /// not. 1 (the default): rebuilt at every iteration, as before. docs/performance.md, "Frozen
   /// left-hand side".
   Index lhs_every = 1;
+  /// With lhs_every > 1: when only the pseudo CFL changed (the ramp), form the line systems again
+  /// from the kept blocks (new diagonal, no new Jacobians or dissipation blocks) instead of
+  /// rebuilding. Cheaper ramp iterations; less robust in a violent transient (an impulsive start
+  /// from the free stream stalled with it in a test), hence off by default.
+  bool lhs_refactor = false;
 
   void validate() const {
     require(std::isfinite(cfl) && cfl > 0, "ImplicitOptions: cfl must be > 0, got " + std::to_string(cfl));
@@ -52,6 +57,7 @@ struct ImplicitOptions {
     require(std::isfinite(entropy_fix) && entropy_fix > 0 && entropy_fix <= 1,
             "ImplicitOptions: entropy_fix must be in (0, 1], got " + std::to_string(entropy_fix));
     require(lhs_every >= 1, "ImplicitOptions: lhs_every must be >= 1, got " + std::to_string(lhs_every));
+    require(!lhs_refactor || lhs_every > 1, "ImplicitOptions: lhs_refactor needs lhs_every > 1");
     require(lhs_every == 1 || cache_lines,
             "ImplicitOptions: lhs_every = " + std::to_string(lhs_every) +
                 " keeps the line factors between iterations, which needs cache_lines = true");

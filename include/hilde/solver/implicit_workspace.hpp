@@ -21,6 +21,13 @@
 
 namespace hilde::solver {
 
+/// What an implicit iteration does with its left-hand side (ImplicitOptions::lhs_every).
+enum class LhsUpdate {
+  keep,      ///< the kept factors serve: only the right-hand side is new
+  refactor,  ///< only the pseudo CFL changed: new diagonal, line systems factorised from kept blocks
+  rebuild    ///< everything formed again from the current state
+};
+
 /// Workspace of the implicit iteration, one entry per local block.
 template <int D, class Gas>
 struct ImplicitWorkspace {
@@ -32,20 +39,27 @@ struct ImplicitWorkspace {
   std::vector<LineGaussSeidel<D, Gas>> lgs;
   std::vector<std::array<std::array<std::vector<Block>, 2>, D>> bc_jac;  ///< [block][axis][side][cell]
 
-  /// Whether the next iteration, at pseudo CFL `cfl` with options io, rebuilds the left-hand side
-  /// (ImplicitOptions::lhs_every): when none is kept, the CFL or the options differ from those it
-  /// was built with, or it has served io.lhs_every iterations. Counts the iteration.
-  bool begin_iteration(const ImplicitOptions& io, Real cfl) {
-    if (m_lhs_valid && cfl == m_lhs_cfl && m_lhs_age < io.lhs_every && io.same_lhs(m_lhs_io)) {
+  /// What the next iteration, at pseudo CFL `cfl` with options io, does with the left-hand side
+  /// (ImplicitOptions::lhs_every): rebuild when none is kept, the options differ from those it was
+  /// built with, it has served io.lhs_every iterations, or the CFL changed without
+  /// io.lhs_refactor; else refactor when the CFL changed (the ramp; cfl_ratio() is new over old),
+  /// else keep. Counts the iteration.
+  LhsUpdate begin_iteration(const ImplicitOptions& io, Real cfl) {
+    if (m_lhs_valid && m_lhs_age < io.lhs_every && io.same_lhs(m_lhs_io) && (cfl == m_lhs_cfl || io.lhs_refactor)) {
       ++m_lhs_age;
-      return false;
+      if (cfl == m_lhs_cfl) return LhsUpdate::keep;
+      m_cfl_ratio = cfl / m_lhs_cfl;
+      m_lhs_cfl = cfl;
+      return LhsUpdate::refactor;
     }
     m_lhs_valid = true;
     m_lhs_cfl = cfl;
     m_lhs_age = 1;
     m_lhs_io = io;
-    return true;
+    return LhsUpdate::rebuild;
   }
+  /// After begin_iteration() returned refactor: the new pseudo CFL over the one before.
+  [[nodiscard]] Real cfl_ratio() const { return m_cfl_ratio; }
   /// The kept left-hand side no longer serves (a new physical step, a restored state).
   void invalidate_lhs() { m_lhs_valid = false; }
 
@@ -139,6 +153,7 @@ struct ImplicitWorkspace {
   bool m_lhs_valid = false;
   Real m_lhs_cfl = 0;
   Index m_lhs_age = 0;
+  Real m_cfl_ratio = 1;
   ImplicitOptions m_lhs_io;
 };
 

@@ -122,6 +122,11 @@ class LineGaussSeidel {
   /// substitute. The same result bit for bit; (2 D - 1) N^2 more doubles per cell (2D, N = 5:
   /// 1 kB). The diagonal d, u and the boundary Jacobians must not change until the next prepare().
   bool cache = false;
+  /// With cache: also keep every line's raw blocks (lower blocks, diagonal blocks less the
+  /// caller's diagonal d) from the first sweep, so that refactor() can form the line systems for
+  /// another d (a new pseudo CFL) without forming a Jacobian or a dissipation block again; 2 N^2
+  /// more doubles per cell. Read by prepare().
+  bool keep_blocks = false;
 
   /// The face (its index) and the neighbour cell of cell c on `side` of `axis`.
   static std::pair<CellIndex, CellIndex> face_and_neighbour(const CellIndex& c, int axis, bool high) {
@@ -140,6 +145,7 @@ class LineGaussSeidel {
       throw std::invalid_argument("LineGaussSeidel::prepare: face coefficients and state of different blocks");
     m_prepared_roe = roe;
     m_cached = false;
+    m_keep_blocks = keep_blocks && cache;
     if (!roe) {
       m_blocks.clear();
       m_r = r;
@@ -240,6 +246,10 @@ class LineGaussSeidel {
       m_c_inv.resize(cells);
       m_c_lw.resize(cells);
       m_c_lower0.resize(std::size_t(lines));
+      if (m_keep_blocks) {
+        m_c_lower.resize(cells);
+        m_c_base.resize(cells);
+      }
     }
     for (Index k = 0; k < lines; ++k) {
       // line k of the sweep (reversed when backward), its transverse index in row-major order
@@ -281,6 +291,11 @@ class LineGaussSeidel {
         if (j == 0) outside(line_axis, false, lower_[js]);
         if (j == len - 1) outside(line_axis, true, upper_[js]);
         rhs_[js] = rhs;
+        if (keep && m_keep_blocks) {
+          m_c_lower[at + js] = lower_[js];
+          m_c_base[at + js] = diag_[js];
+          m_c_base[at + js].diagonal() -= Eigen::Map<const Vec>(d.cell(c));
+        }
       }
       thomas_.solve(lower_, diag_, upper_, rhs_);
       if (keep) {
@@ -297,6 +312,48 @@ class LineGaussSeidel {
       }
     }
     if (keep) m_cached = true;
+  }
+
+  /// Forms and factorises every line's system again for the caller's new diagonal d (N per cell)
+  /// from the blocks kept by the first sweep after prepare() (keep_blocks): the Jacobians, the
+  /// dissipation and the boundary folding stay those of the prepared state; the next sweeps
+  /// substitute into the new factors. Throws std::logic_error when no blocks are kept.
+  void refactor(const BlockField<D>& d, int line_axis) {
+    const CellIndex n = d.cells();
+    if (!(m_cached && m_keep_blocks) || m_cached_axis != line_axis)
+      throw std::logic_error("LineGaussSeidel::refactor: no kept blocks of this line axis (keep_blocks, one sweep)");
+    const Index len = n[line_axis];
+    CellIndex across = n;
+    across[line_axis] = 1;
+    Index lines = 1;
+    for (int a = 0; a < D; ++a) lines *= across[a];
+    if (m_c_base.size() != std::size_t(lines * len))
+      throw std::logic_error("LineGaussSeidel::refactor: the kept blocks are of another block");
+    lower_.resize(std::size_t(len));
+    diag_.resize(std::size_t(len));
+    upper_.resize(std::size_t(len));
+    for (Index line = 0; line < lines; ++line) {
+      Index rem = line;
+      CellIndex c{};
+      for (int a = D - 1; a >= 0; --a) {
+        c[a] = rem % across[a];
+        rem /= across[a];
+      }
+      const auto at = std::size_t(line * len);
+      for (Index j = 0; j < len; ++j) {
+        c[line_axis] = j;
+        const auto js = std::size_t(j);
+        diag_[js] = m_c_base[at + js];
+        diag_[js].diagonal() += Eigen::Map<const Vec>(d.cell(c));
+        lower_[js] = m_c_lower[at + js];
+        upper_[js] = m_c_upper[at + js];
+      }
+      thomas_.factor(lower_, diag_, upper_);
+      for (std::size_t j = 0; j < std::size_t(len); ++j) {
+        m_c_inv[at + j] = thomas_.inverse_of_row(j);
+        m_c_lw[at + j] = thomas_.multiplier_of_row(j);
+      }
+    }
   }
 
  private:
@@ -368,6 +425,8 @@ class LineGaussSeidel {
   bool m_cached = false;
   int m_cached_axis = -1;
   std::vector<Block> m_c_trans, m_c_upper, m_c_inv, m_c_lw, m_c_lower0;
+  bool m_keep_blocks = false;
+  std::vector<Block> m_c_lower, m_c_base;  ///< keep_blocks: raw lower blocks, diagonal blocks less d
 };
 
 }  // namespace hilde::solver

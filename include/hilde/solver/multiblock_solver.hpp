@@ -410,6 +410,14 @@ class MultiBlockSolver {
     m_blocks.for_each_local_block(std::forward<Fn>(f));
   }
   std::size_t local(int b) const { return m_blocks.local(b); }
+  /// Local pseudo steps times f (a new CFL on the same state).
+  void scale_time_steps(Real f) {
+    for_each_local_block([&](Index l) {
+      Field& dt = m_dt[std::size_t(l)];
+      std::for_each(dt.raw(), dt.raw() + dt.size(), [f](Real& x) { x *= f; });
+    });
+    m_min_dt *= f;
+  }
   void check_physical() const { solver::check_physical(m_blocks, m_u, m_gas, m_iterations); }
 
   /// One implicit pseudo iteration (see implicit_pseudo_step); with `unsteady`, the BDF term of
@@ -419,8 +427,10 @@ class MultiBlockSolver {
     const Index nl = local_blocks();
     auto& w = m_implicit;
     w.ensure(m_blocks, ghosts);
-    const bool rebuild = w.begin_iteration(io, cfl);  // else the kept LHS (io.lhs_every)
+    const LhsUpdate lhs = w.begin_iteration(io, cfl);  // io.lhs_every
+    const bool rebuild = lhs == LhsUpdate::rebuild, new_diagonal = lhs != LhsUpdate::keep;
     if (rebuild) update_time_steps(cfl);
+    if (lhs == LhsUpdate::refactor) scale_time_steps(w.cfl_ratio());  // dtau is linear in the CFL
     const Real a0 = m_bdf[0], a1 = m_bdf[1], a2 = m_bdf[2], idt = unsteady ? 1.0 / m_physical_dt : 0.0;
     std::vector<Real> sums(std::size_t(nl), 0.0), maxes(std::size_t(nl), 0.0);
     for_each_local_block([&](Index l) {
@@ -433,6 +443,7 @@ class MultiBlockSolver {
         w.lgs[ls].roe = io.roe_lhs;
         w.lgs[ls].delta = io.entropy_fix;
         w.lgs[ls].cache = io.cache_lines;
+        w.lgs[ls].keep_blocks = io.lhs_refactor;
         if constexpr (P::viscous) add_viscous_face_radii(geo, m_u[ls], m_gas, m_physics, m_viscous, ls, r);
         w.lgs[ls].prepare(m_u[ls], geo, r, m_gas);  // the faces' dissipation blocks, once for all sweeps
       }
@@ -451,10 +462,10 @@ class MultiBlockSolver {
             rhs -= (a0 * q[c] - a1 * m_qn[ls].cell(i)[c] + a2 * qnm1) * idt;
           }
           b[c] = v * rhs;
-          if (rebuild) d[c] = v * (1.0 / dtau + a0 * idt);
+          if (new_diagonal) d[c] = v * (1.0 / dtau + a0 * idt);
         }
         if constexpr (P::turbulent)
-          if (rebuild) d[D + 2] -= v * m_viscous.source_jacobian[ls].cell(i)[0];
+          if (new_diagonal) d[D + 2] -= v * m_viscous.source_jacobian[ls].cell(i)[0];
         const Real rho_rhs = b[0] / v;
         s += rho_rhs * rho_rhs;
         mx = std::max(mx, std::abs(rho_rhs));
@@ -464,6 +475,7 @@ class MultiBlockSolver {
       Field& dq = w.dq[ls];
       std::fill(dq.raw(), dq.raw() + dq.size(), 0.0);
       if (rebuild) w.update_boundary_jacobians(m_blocks, m_u, m_kernels, m_gas, l);
+      if (lhs == LhsUpdate::refactor) w.lgs[ls].refactor(w.diag[ls], io.line_axis);
     });
     ResidualNorms norms;
     norms.l2 = std::sqrt(m_blocks.sum_by_block(sums) / static_cast<Real>(total_cells()));
