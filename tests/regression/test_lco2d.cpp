@@ -59,7 +59,8 @@ ex::Lco2dConfig tiny_case(const std::string& out, Real t_end) {
                            "\"\n[grid]\nni = 65\nnj = 33\nblocks = [2, 1]\n[structure]\ninitial_pitch_deg = 1.0\n"
                            "[time]\ndt = 0.05\nmax_inner = 8\ncfl = 100\ncfl_ramp = 10\n[stop]\nt_end = " +
                            std::to_string(t_end) + "\n[output]\nevery = 0\ncheckpoint_every = 3\nplots = false\n";
-  auto c = ex::load_lco2d_case(write_case("tiny.toml", text));
+  // one case file per run: CTest runs the test cases of this file side by side
+  auto c = ex::load_lco2d_case(write_case("tiny_" + out + ".toml", text));
   c.directory = (scratch() / out).string();
   return c;
 }

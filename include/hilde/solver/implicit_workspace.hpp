@@ -11,6 +11,7 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "hilde/core/types.hpp"
@@ -27,6 +28,45 @@ enum class LhsUpdate {
   refactor,  ///< only the pseudo CFL changed: new diagonal, line systems factorised from kept blocks
   rebuild    ///< everything formed again from the current state
 };
+
+/// The system of one implicit iteration in one block (eq. 41): right-hand side b = V (R - BDF) with
+/// BDF = (a0 Q - a1 Q^n + a2 Q^{n-1}) / dt when `idt` = 1/dt is not 0 (steady pseudo time: 0), and,
+/// with `new_diagonal`, the diagonal d = V (1/dtau + a0 idt) less V times the source Jacobian on
+/// component `source_slot` (when `source_jacobian` is given). qnm1 is read only when a2 != 0.
+/// Returns the sum of squares and the largest magnitude of the density component of b / V.
+template <int D, class Geometry>
+std::pair<Real, Real> assemble_bdf_system(const Geometry& geo, int n_vars, const field::BlockField<D>& k,
+                                          const field::BlockField<D>& q, const field::BlockField<D>* qn,
+                                          const field::BlockField<D>* qnm1, const std::array<Real, 3>& bdf, Real idt,
+                                          const field::BlockField<D>& dtau, bool new_diagonal,
+                                          const field::BlockField<D>* source_jacobian, int source_slot,
+                                          field::BlockField<D>& rhs, field::BlockField<D>& diag) {
+  const bool unsteady = idt != 0;
+  const Real a0 = bdf[0], a1 = bdf[1], a2 = bdf[2];
+  Real s = 0, mx = 0;
+  field::for_each_cell<D>(geo.cells(), [&](const std::array<Index, D>& i) {
+    const Real v = geo.volume(i);
+    const Real* kc = k.cell(i);
+    const Real* qc = q.cell(i);
+    Real* b = rhs.cell(i);
+    Real* d = diag.cell(i);
+    const Real dt = dtau.cell(i)[0];
+    for (int c = 0; c < n_vars; ++c) {
+      Real r = kc[c];
+      if (unsteady) {
+        const Real old = a2 != 0 ? qnm1->cell(i)[c] : 0.0;
+        r -= (a0 * qc[c] - a1 * qn->cell(i)[c] + a2 * old) * idt;
+      }
+      b[c] = v * r;
+      if (new_diagonal) d[c] = v * (1.0 / dt + a0 * idt);
+    }
+    if (source_jacobian != nullptr && new_diagonal) d[source_slot] -= v * source_jacobian->cell(i)[0];
+    const Real rho_rhs = b[0] / v;
+    s += rho_rhs * rho_rhs;
+    mx = std::max(mx, std::abs(rho_rhs));
+  });
+  return {s, mx};
+}
 
 /// Workspace of the implicit iteration, one entry per local block.
 template <int D, class Gas>

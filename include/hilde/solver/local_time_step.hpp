@@ -64,4 +64,15 @@ Real local_time_steps(const BlockSet<D, C>& bs, const std::vector<field::BlockFi
   return global;
 }
 
+/// The local steps of every local block times f: the steps of CFL f cfl on the same state (they
+/// are linear in the CFL). Returns the new smallest step `min_dt` f.
+template <int D, class C>
+Real scale_time_steps(const BlockSet<D, C>& bs, std::vector<field::BlockField<D>>& dt, Real min_dt, Real f) {
+  bs.for_each_local_block([&](Index l) {
+    auto& x = dt[std::size_t(l)];
+    std::for_each(x.raw(), x.raw() + x.size(), [f](Real& y) { y *= f; });
+  });
+  return min_dt * f;
+}
+
 }  // namespace hilde::solver

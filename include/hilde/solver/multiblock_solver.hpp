@@ -19,6 +19,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -410,14 +411,6 @@ class MultiBlockSolver {
     m_blocks.for_each_local_block(std::forward<Fn>(f));
   }
   std::size_t local(int b) const { return m_blocks.local(b); }
-  /// Local pseudo steps times f (a new CFL on the same state).
-  void scale_time_steps(Real f) {
-    for_each_local_block([&](Index l) {
-      Field& dt = m_dt[std::size_t(l)];
-      std::for_each(dt.raw(), dt.raw() + dt.size(), [f](Real& x) { x *= f; });
-    });
-    m_min_dt *= f;
-  }
   void check_physical() const { solver::check_physical(m_blocks, m_u, m_gas, m_iterations); }
 
   /// One implicit pseudo iteration (see implicit_pseudo_step); with `unsteady`, the BDF term of
@@ -430,8 +423,8 @@ class MultiBlockSolver {
     const LhsUpdate lhs = w.begin_iteration(io, cfl);  // io.lhs_every
     const bool rebuild = lhs == LhsUpdate::rebuild, new_diagonal = lhs != LhsUpdate::keep;
     if (rebuild) update_time_steps(cfl);
-    if (lhs == LhsUpdate::refactor) scale_time_steps(w.cfl_ratio());  // dtau is linear in the CFL
-    const Real a0 = m_bdf[0], a1 = m_bdf[1], a2 = m_bdf[2], idt = unsteady ? 1.0 / m_physical_dt : 0.0;
+    if (lhs == LhsUpdate::refactor) m_min_dt = scale_time_steps(m_blocks, m_dt, m_min_dt, w.cfl_ratio());
+    const Real idt = unsteady ? 1.0 / m_physical_dt : 0.0;
     std::vector<Real> sums(std::size_t(nl), 0.0), maxes(std::size_t(nl), 0.0);
     for_each_local_block([&](Index l) {
       const auto ls = std::size_t(l);
@@ -447,31 +440,12 @@ class MultiBlockSolver {
         if constexpr (P::viscous) add_viscous_face_radii(geo, m_u[ls], m_gas, m_physics, m_viscous, ls, r);
         w.lgs[ls].prepare(m_u[ls], geo, r, m_gas);  // the faces' dissipation blocks, once for all sweeps
       }
-      Real s = 0, mx = 0;
-      for_each_cell<D>(geo.cells(), [&](const CellIndex& i) {
-        const Real v = geo.volume(i);
-        const Real* k = m_k[ls].cell(i);
-        const Real* q = m_u[ls].cell(i);
-        Real* b = w.rhs[ls].cell(i);
-        Real* d = w.diag[ls].cell(i);
-        const Real dtau = m_dt[ls].cell(i)[0];
-        for (int c = 0; c < n_vars; ++c) {
-          Real rhs = k[c];
-          if (unsteady) {
-            const Real qnm1 = a2 != 0 ? m_qnm1[ls].cell(i)[c] : 0.0;
-            rhs -= (a0 * q[c] - a1 * m_qn[ls].cell(i)[c] + a2 * qnm1) * idt;
-          }
-          b[c] = v * rhs;
-          if (new_diagonal) d[c] = v * (1.0 / dtau + a0 * idt);
-        }
-        if constexpr (P::turbulent)
-          if (new_diagonal) d[D + 2] -= v * m_viscous.source_jacobian[ls].cell(i)[0];
-        const Real rho_rhs = b[0] / v;
-        s += rho_rhs * rho_rhs;
-        mx = std::max(mx, std::abs(rho_rhs));
-      });
-      sums[ls] = s;
-      maxes[ls] = mx;
+      const Field* source = nullptr;
+      if constexpr (P::turbulent) source = &m_viscous.source_jacobian[ls];
+      std::tie(sums[ls], maxes[ls]) = assemble_bdf_system<D>(
+          geo, n_vars, m_k[ls], m_u[ls], unsteady ? &m_qn[ls] : nullptr,
+          unsteady && m_bdf[2] != 0 ? &m_qnm1[ls] : nullptr, m_bdf, idt, m_dt[ls], new_diagonal, source, D + 2,
+          w.rhs[ls], w.diag[ls]);
       Field& dq = w.dq[ls];
       std::fill(dq.raw(), dq.raw() + dq.size(), 0.0);
       if (rebuild) w.update_boundary_jacobians(m_blocks, m_u, m_kernels, m_gas, l);
