@@ -37,10 +37,16 @@ enum class SideKind { far_field, slip_wall, no_slip_wall, symmetry, interface };
 
 /// One side of a block. For an interface: the neighbour block and its side along the same axis
 /// (the opposite side), with the same index orientation (aligned interfaces only, for now).
+/// A translationally periodic interface (the span of an extruded grid) carries the shift between
+/// the two copies of the interface: this side's nodes are the neighbour's plus `offset` (x, y, z;
+/// the first D components are used). The state is copied across unchanged; coordinates (the cell
+/// centres of the viscous metrics) get the offset added (HaloExchange's `translate`).
 struct SideSpec {
   SideKind kind = SideKind::far_field;
   int neighbour = -1;  ///< neighbour block for interfaces
+  std::array<Real, 3> offset{};  ///< periodic shift: our interface nodes = the neighbour's + offset
   [[nodiscard]] bool is_interface() const { return kind == SideKind::interface; }
+  [[nodiscard]] bool is_translated() const { return offset[0] != 0 || offset[1] != 0 || offset[2] != 0; }
 };
 
 /// Sides of one block: sides[axis][0 = low, 1 = high].
@@ -71,8 +77,9 @@ struct MultiBlockGrid {
 
   [[nodiscard]] int size() const { return static_cast<int>(blocks.size()); }
 
-  /// Checks the topology: neighbours exist, interfaces are mutual, transverse sizes match and the
-  /// interface nodes coincide (to `tolerance` relative to the local cell size).
+  /// Checks the topology: neighbours exist, interfaces are mutual (offsets opposite), transverse
+  /// sizes match and the interface nodes coincide, the neighbour's shifted by the side's offset (to
+  /// `tolerance` relative to the local cell size).
   void validate(Real tolerance = 1e-9) const {
     require(sides.size() == blocks.size(), "MultiBlockGrid: one BlockSides per block needed");
     for (int b = 0; b < size(); ++b)
@@ -85,17 +92,24 @@ struct MultiBlockGrid {
           require(sp.neighbour >= 0 && sp.neighbour < size(), where + "neighbour block does not exist");
           const auto& other = sides[static_cast<std::size_t>(sp.neighbour)].sides[a][1 - s];
           require(other.is_interface() && other.neighbour == b, where + "interface is not mutual");
+          for (int c = 0; c < 3; ++c)
+            require(std::abs(sp.offset[c] + other.offset[c]) <= tolerance * std::max({std::abs(sp.offset[c]), Real(1)}),
+                    where + "periodic offset is not the opposite of the neighbour's");
+          for (int c = D; c < 3; ++c)
+            require(sp.offset[c] == 0, where + "periodic offset has a component beyond the grid's dimension");
           const auto& g0 = blocks[static_cast<std::size_t>(b)];
           const auto& g1 = blocks[static_cast<std::size_t>(sp.neighbour)];
           for (int t = 0; t < D; ++t)
             if (t != a) require(g0.cells(t) == g1.cells(t), where + "transverse sizes differ from the neighbour's");
-          check_nodes(g0, g1, a, s, tolerance, where);
+          check_nodes(g0, g1, a, s, sp.offset, tolerance, where);
         }
   }
 
  private:
-  static void check_nodes(const StructuredGrid<D>& g0, const StructuredGrid<D>& g1, int a, int s, Real tol,
-                          const std::string& where) {
+  static void check_nodes(const StructuredGrid<D>& g0, const StructuredGrid<D>& g1, int a, int s,
+                          const std::array<Real, 3>& offset, Real tol, const std::string& where) {
+    typename StructuredGrid<D>::Vector shift;
+    for (int c = 0; c < D; ++c) shift[c] = offset[std::size_t(c)];
     std::array<Index, D> ext{};
     for (int t = 0; t < D; ++t) ext[t] = t == a ? 1 : g0.nodes(t);
     std::array<Index, D> i{};
@@ -115,7 +129,7 @@ struct MultiBlockGrid {
       i1[a] = s ? 0 : g1.cells(a);
       in[a] = s ? g0.cells(a) - 1 : 1;  // a neighbouring node inside block 0, for the length scale
       const Real h = (g0.node(i0) - g0.node(in)).norm();
-      const Real gap = (g0.node(i0) - g1.node(i1)).norm();
+      const Real gap = (g0.node(i0) - g1.node(i1) - shift).norm();
       if (gap > tol * std::max(h, Real(1e-300))) {
         std::ostringstream os;
         os << where << "interface nodes do not coincide (gap " << gap << ", cell size " << h << ")";
@@ -127,7 +141,8 @@ struct MultiBlockGrid {
 
 /// Splits `grid` (with sides `outer`) into parts[0] x ... blocks of nearly equal size (the first
 /// blocks get the extra cells). Blocks are numbered with the last axis fastest. Interfaces of the
-/// original block to itself (periodic seams such as an O-cut) connect the outermost parts.
+/// original block to itself (periodic seams such as an O-cut, or a translated periodic span) connect
+/// the outermost parts and keep their offsets; the new interfaces between parts have none.
 template <int D>
 [[nodiscard]] MultiBlockGrid<D> split_block(const StructuredGrid<D>& grid, const BlockSides<D>& outer,
                                             const std::array<int, D>& parts) {
@@ -189,7 +204,7 @@ template <int D>
         }
         std::array<Index, D> q = p;
         q[a] = s == 0 ? (p[a] == 0 ? parts[a] - 1 : p[a] - 1) : (p[a] == parts[a] - 1 ? 0 : p[a] + 1);
-        bs.sides[a][s] = SideSpec{SideKind::interface, block_id(q)};
+        bs.sides[a][s] = SideSpec{SideKind::interface, block_id(q), at_outer ? outer.sides[a][s].offset : std::array<Real, 3>{}};
       }
     mb.blocks.push_back(std::move(g));
     mb.sides.push_back(bs);

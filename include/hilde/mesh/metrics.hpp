@@ -51,9 +51,11 @@ class CurvilinearGeometry {
       for (int a = 0; a < D; ++a) count *= fn[a];
       m_faces[d].resize(static_cast<std::size_t>(count));
       m_face_centre[d].resize(m_faces[d].size());
+      if constexpr (D == 3) m_face_twist[d].resize(m_faces[d].size());
       for_each(fn, [&](const CellIndex& f) {
         m_faces[d][flat(fn, f)].normal = face_vector(g, d, f);
         m_face_centre[d][flat(fn, f)] = face_centre(g, d, f);
+        if constexpr (D == 3) m_face_twist[d][flat(fn, f)] = face_twist(g, d, f);
       });
     }
     m_volume.resize(static_cast<std::size_t>(g.total_cells()));
@@ -92,6 +94,12 @@ class CurvilinearGeometry {
   /// last position, so repeated moves do not accumulate round-off): face vectors R l_ref, face
   /// centres and centroids moved, face velocity x_t = m.velocity_at(face centre) and grid speed
   /// l_t = -x_t . l. Volumes do not change.
+  /// 3D: l_t is minus the exact integral of the rigid velocity over the bilinear face,
+  /// -(x_t(centre) . l + omega . mu) with omega the angular velocity and mu the face's twist
+  /// (face_twist), so the face speeds of every cell sum to zero to round-off on any hexahedral
+  /// grid (the geometric conservation law of rigid motion); mu = 0 on parallelogram faces, and
+  /// omega . mu = 0 exactly for an in-plane motion of an extruded grid (its faces are planar
+  /// parallelograms or lie in z = const), so there l_t is the centre formula bit for bit.
   void move(const RigidMotion<D>& m) {
     if (!moving()) {
       for (int d = 0; d < D; ++d) {
@@ -110,6 +118,10 @@ class CurvilinearGeometry {
         m_face_centre[d][k] = x;
         m_face_velocity[d][k] = v;
         m_faces[d][k] = flux::FaceGeometry<D>::moving(n, v);
+        if constexpr (D == 3) {
+          const Vector omega(m.spin(2, 1), m.spin(0, 2), m.spin(1, 0));  // spin x = omega x x
+          m_faces[d][k].lt -= omega.dot(m.direction(m_face_twist[d][k]));
+        }
       }
     for (std::size_t k = 0; k < m_centroid.size(); ++k) m_centroid[k] = m.position(m_reference.centroid[k]);
   }
@@ -162,6 +174,23 @@ class CurvilinearGeometry {
     }
   }
 
+  /// 3D: the twist mu of face f along d in the reference position. With the face as the bilinear
+  /// map x(s, t) = xbar + a s + b t + c s t, s, t in [-1/2, 1/2] (s along axis (d+1)%3, t along
+  /// (d+2)%3), its area vector is a x b = face_vector and its first moment
+  /// M = int (x - xbar) n^T dA = (a (a x c)^T + b (c x b)^T) / 12; a skew W (W y = omega x y)
+  /// sees only M's axial vector, int n . W (x - xbar) dA = omega . mu with
+  /// mu = (a x (a x c) + b x (c x b)) / 12. Zero for parallelograms (c = 0).
+  static Vector face_twist(const StructuredGrid<D>& g, int d, const CellIndex& f)
+    requires(D == 3)
+  {
+    const int a_axis = (d + 1) % 3, b_axis = (d + 2) % 3;
+    const Vector p00 = g.node(f), p10 = g.node(plus(f, a_axis)), p01 = g.node(plus(f, b_axis)),
+                 p11 = g.node(plus(plus(f, a_axis), b_axis));
+    const Vector a = 0.5 * ((p10 - p00) + (p11 - p01)), b = 0.5 * ((p01 - p00) + (p11 - p10));
+    const Vector c = (p11 - p10) - (p01 - p00);
+    return (a.cross(a.cross(c)) + b.cross(c.cross(b))) / 12.0;
+  }
+
   static Vector face_centre(const StructuredGrid<D>& g, int d, const CellIndex& f) {
     Vector s = Vector::Zero();
     for (int m = 0; m < (1 << (D - 1)); ++m) {
@@ -212,6 +241,7 @@ class CurvilinearGeometry {
   std::array<std::vector<flux::FaceGeometry<D>>, D> m_faces;
   std::array<std::vector<Vector>, D> m_face_centre;
   std::array<std::vector<Vector>, D> m_face_velocity;  ///< empty until the first move
+  std::array<std::vector<Vector>, D> m_face_twist;     ///< 3D: face_twist in the reference position (2D: empty)
   std::vector<Real> m_volume;
   std::vector<Vector> m_centroid;
   struct Reference {  ///< the position the block was built in (kept from the first move on)

@@ -19,6 +19,7 @@ namespace hilde::mesh {
 /// A rigid-body position and velocity of a grid relative to its reference position.
 template <int D>
 struct RigidMotion {
+  static constexpr int dim = D;
   using Vector = Eigen::Matrix<Real, D, 1>;
   using Matrix = Eigen::Matrix<Real, D, D>;
 
@@ -54,6 +55,19 @@ inline RigidMotion<2> pitch_plunge(Real alpha, Real h, Real alpha_dot, Real h_do
   m.displacement = Eigen::Matrix<Real, 2, 1>(0, h);
   m.velocity = Eigen::Matrix<Real, 2, 1>(0, h_dot);
   m.spin << 0, alpha_dot, -alpha_dot, 0;  // d/dt of the clockwise rotation, times R^T
+  return m;
+}
+
+/// The same motion of a 3D grid whose span runs along z (an extruded wing section): pitch about
+/// the axis through `pivot` parallel to z, plunge along +y; z does not move.
+inline RigidMotion<3> pitch_plunge(Real alpha, Real h, Real alpha_dot, Real h_dot, const Eigen::Matrix<Real, 3, 1>& pivot) {
+  const auto m2 = pitch_plunge(alpha, h, alpha_dot, h_dot, Eigen::Matrix<Real, 2, 1>(pivot[0], pivot[1]));
+  RigidMotion<3> m;
+  m.rotation.topLeftCorner<2, 2>() = m2.rotation;
+  m.pivot = pivot;
+  m.displacement = Eigen::Matrix<Real, 3, 1>(0, h, 0);
+  m.velocity = Eigen::Matrix<Real, 3, 1>(0, h_dot, 0);
+  m.spin.topLeftCorner<2, 2>() = m2.spin;
   return m;
 }
 

@@ -59,6 +59,9 @@ class BlockSet {
   [[nodiscard]] const HaloExchange<D, C>& halo() const { return m_halo; }
   /// Fills the interface ghost layers of fields of the local blocks (HaloExchange). Collective.
   void exchange(std::vector<Field>& f, bool with_corners = false) { m_halo(f, m_comm, with_corners); }
+  /// The same for coordinate fields (D values per cell): across a translated periodic side the
+  /// ghosts get the side's offset added, so they hold the periodic images. Collective.
+  void exchange_coordinates(std::vector<Field>& f, bool with_corners = false) { m_halo(f, m_comm, with_corners, true); }
 
   /// Blocks of the global grid.
   [[nodiscard]] int blocks() const { return m_grid.size(); }
@@ -152,12 +155,14 @@ class BlockSet {
   }
 
   static bool is_wall(mesh::SideKind k) { return k == mesh::SideKind::slip_wall || k == mesh::SideKind::no_slip_wall; }
-  /// Wall faces of block b (2D: the cells along each wall side).
+  /// Wall faces of block b: the cells along each wall side (2D), the cells of each wall side's
+  /// face (3D).
   [[nodiscard]] Index wall_faces(int b) const {
     Index n = 0;
+    const auto& g = m_grid.blocks[std::size_t(b)];
     for (int a = 0; a < D; ++a)
       for (mesh::Side s : {mesh::Side::low, mesh::Side::high})
-        if (is_wall(m_grid.sides[std::size_t(b)](a, s).kind)) n += m_grid.blocks[std::size_t(b)].cells(1 - a);
+        if (is_wall(m_grid.sides[std::size_t(b)](a, s).kind)) n += g.total_cells() / g.cells(a);
     return n;
   }
 

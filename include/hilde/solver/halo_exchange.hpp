@@ -102,13 +102,13 @@ class HaloExchange {
           const int nb = sp.neighbour;
           // receives and local copies: the ghosts of local block b from nb
           if (part.owns(nb))
-            m_copies.push_back({l, a, s, part.local_index(nb), -1});
+            m_copies.push_back({l, a, s, part.local_index(nb), -1, sp.offset});
           else
-            m_recvs.push_back({l, a, s, part.owner(nb), tag(b, a, s)});
+            m_recvs.push_back({l, a, s, part.owner(nb), tag(b, a, s), sp.offset});
           // sends: b's interior near side s fills the ghosts of nb's opposite side
           if (!part.owns(nb)) {
             const mesh::Side o = s == mesh::Side::low ? mesh::Side::high : mesh::Side::low;
-            m_sends.push_back({l, a, o, part.owner(nb), tag(nb, a, o)});
+            m_sends.push_back({l, a, o, part.owner(nb), tag(nb, a, o), {}});
           }
         }
     }
@@ -118,9 +118,14 @@ class HaloExchange {
   /// over the ranks that share interfaces. With `with_corners`, a slab carries the neighbour's
   /// transverse ghosts as they are when the call starts (see exchange_halos for why corners need
   /// the call repeated; after D calls both give the same corners).
-  void operator()(std::vector<BlockField<D>>& u, C& comm, bool with_corners = false) {
+  /// With `translate` the fields hold coordinates (D values per cell) and the ghosts of a
+  /// translated periodic side get the side's offset added (mesh::SideSpec::offset), so a ghost
+  /// cell lies where the periodic image of the neighbour's cell does; other sides are copied.
+  void operator()(std::vector<BlockField<D>>& u, C& comm, bool with_corners = false, bool translate = false) {
     require(m_max_tag <= comm.max_tag(), "HaloExchange: " + std::to_string(m_max_tag) +
                                              " exceeds the communicator's largest tag");
+    for (const auto& f : u)
+      require(!translate || f.n_vars() == D, "HaloExchange: translated exchange of a field that does not hold coordinates");
     // buffers: receives first, then sends; offsets in Reals
     std::size_t n_recv = 0, n_send = 0;
     m_recv_offset.clear();
@@ -155,7 +160,7 @@ class HaloExchange {
       m_requests.push_back(comm.isend(std::span<const Real>(m_send_buf.data() + m_send_offset[k], n), m.peer, m.tag));
     }
     // local neighbours while the messages travel, in the serial exchange's order
-    for (const auto& m : m_copies) copy_local(u, m, with_corners);
+    for (const auto& m : m_copies) copy_local(u, m, with_corners, translate);
     comm.wait_all(m_requests);
     for (std::size_t k = 0; k < m_recvs.size(); ++k) {
       const auto& m = m_recvs[k];
@@ -163,9 +168,15 @@ class HaloExchange {
       const Real* in = m_recv_buf.data() + m_recv_offset[k];
       const int nv = ub.n_vars();
       Real* to = ub.raw();
-      detail::SlabWalk<D>(ub, m.axis, m.side, with_corners, true)([&](Index o) {
-        for (int v = 0; v < nv; ++v) to[o + v] = *in++;
-      });
+      if (translate && is_translated(m)) {
+        detail::SlabWalk<D>(ub, m.axis, m.side, with_corners, true)([&](Index o) {
+          for (int v = 0; v < nv; ++v) to[o + v] = *in++ + m.offset[std::size_t(v)];
+        });
+      } else {
+        detail::SlabWalk<D>(ub, m.axis, m.side, with_corners, true)([&](Index o) {
+          for (int v = 0; v < nv; ++v) to[o + v] = *in++;
+        });
+      }
     }
   }
 
@@ -181,7 +192,10 @@ class HaloExchange {
     mesh::Side side;  ///< side of the ghosts being filled (for sends: the receiver's side)
     int peer;    ///< rank (messages) or local source block (copies)
     int tag;
+    std::array<Real, 3> offset;  ///< periodic shift of the filled ghosts (copies, receives)
   };
+
+  static bool is_translated(const Slab& m) { return m.offset[0] != 0 || m.offset[1] != 0 || m.offset[2] != 0; }
 
   static int tag(int b, int a, mesh::Side s) { return (b * D + a) * 2 + static_cast<int>(s); }
 
@@ -192,7 +206,7 @@ class HaloExchange {
     return n;
   }
 
-  static void copy_local(std::vector<BlockField<D>>& u, const Slab& m, bool with_corners) {
+  static void copy_local(std::vector<BlockField<D>>& u, const Slab& m, bool with_corners, bool translate) {
     auto& ub = u[static_cast<std::size_t>(m.local)];
     const auto& un = u[static_cast<std::size_t>(m.peer)];
     const int nv = ub.n_vars();
@@ -200,9 +214,15 @@ class HaloExchange {
     const detail::SlabWalk<D> to(ub, m.axis, m.side, with_corners, true), from(un, m.axis, m.side, with_corners, false);
     Real* dst = ub.raw();
     const Real* src = un.raw();
-    detail::SlabWalk<D>::walk(to, from, [&](Index o, Index q) {
-      for (int v = 0; v < nv; ++v) dst[o + v] = src[q + v];
-    });
+    if (translate && is_translated(m)) {
+      detail::SlabWalk<D>::walk(to, from, [&](Index o, Index q) {
+        for (int v = 0; v < nv; ++v) dst[o + v] = src[q + v] + m.offset[std::size_t(v)];
+      });
+    } else {
+      detail::SlabWalk<D>::walk(to, from, [&](Index o, Index q) {
+        for (int v = 0; v < nv; ++v) dst[o + v] = src[q + v];
+      });
+    }
   }
 
   std::vector<Slab> m_copies, m_recvs, m_sends;

@@ -63,6 +63,7 @@ template <int D, reconstruction::Reconstruction R, class F, class T = time::SspR
   requires flux::InviscidFlux<F, gas::IdealGas<D, S>> && time::TimeScheme<T>
 class MultiBlockSolver {
  public:
+  static constexpr int dim = D;
   using gas_type = gas::IdealGas<D, S>;
   using communicator_type = C;
   using Conserved = typename gas_type::Conserved;
@@ -370,7 +371,7 @@ class MultiBlockSolver {
   [[nodiscard]] Real min_time_step() const { return m_min_dt; }
 
   // --- forces and surface data ------------------------------------------------------------------
-  /// Wall faces of every block side of kind slip_wall or no_slip_wall (2D), pressure taken in
+  /// Wall faces of every block side of kind slip_wall or no_slip_wall (2D, 3D), pressure taken in
   /// the first cell (first-order extrapolation to the wall). Collective: every rank gets the
   /// whole surface, in global block order, the same values as one process would get.
   [[nodiscard]] std::vector<SurfacePoint> surface() const {
@@ -379,8 +380,10 @@ class MultiBlockSolver {
 
   /// Pressure (and, viscous, shear) force and moment on the walls; moment about (x_ref, y_ref), nose-up positive;
   /// lift and drag relative to the free-stream direction. Collective; the same on every rank.
+  /// 3D: over the reference area chord x span, the span the z extent of the walls (wall_span).
   [[nodiscard]] ForceCoefficients forces(Real chord = 1, Real x_ref = 0.25, Real y_ref = 0) const {
-    return integrate_forces(surface(), m_free_stream.rho, m_free_stream.u, m_free_stream.p, chord, x_ref, y_ref);
+    const Real span = D == 3 ? wall_span(grid()) : 1.0;
+    return integrate_forces(surface(), m_free_stream.rho, m_free_stream.u, m_free_stream.p, chord, x_ref, y_ref, span);
   }
 
  private:

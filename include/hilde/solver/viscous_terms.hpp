@@ -54,7 +54,7 @@ struct ViscousData<D, Gas, P, true> {
 };
 
 /// Cell centres with ghosts: the centroids inside, the neighbours' across interfaces (the same
-/// halo exchange as the state, corners included), the mirror images in the boundary face's line
+/// halo exchange as the state, corners included, shifted across translated periodic sides), the mirror images in the boundary face's line
 /// (plane) across physical sides; then the high-order viscous metrics from them, the operators,
 /// and for RANS the turbulence fields and wall distances. Collective.
 template <int Ghosts, int D, class C, class Gas, class P>
@@ -104,9 +104,9 @@ ViscousData<D, Gas, P> build_viscous(BlockSet<D, C>& bs, const Gas& gas, const P
         }
     }
   };
-  bs.exchange(c);
+  bs.exchange_coordinates(c);
   reflect_sides(false);
-  bs.exchange(c, true);
+  bs.exchange_coordinates(c, true);
   reflect_sides(true);
   for (std::size_t l = 0; l < c.size(); ++l) {
     vd.metrics.emplace_back(c[l]);

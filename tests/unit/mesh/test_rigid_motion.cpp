@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "hilde/coupling/concepts.hpp"
 #include "hilde/flux/low_diffusion_ecusp.hpp"
 #include "hilde/mesh/metrics.hpp"
@@ -74,6 +76,122 @@ TEST_CASE("moved geometry: face speeds of every cell sum to zero, volumes unchan
   CHECK(vmax > 0.1);  // the test moved something
   CHECK(geo.moving());
   CHECK_FALSE(ref.moving());
+}
+
+namespace {
+/// A randomly perturbed 3D block (non-planar, non-parallelogram faces everywhere).
+mesh::StructuredGrid<3> twisted_grid(Index n, unsigned seed) {
+  mesh::StructuredGrid<3> g({n, n + 1, n + 2});
+  unsigned state = seed;
+  auto noise = [&] {  // deterministic, in [-1, 1]
+    state = state * 1664525u + 1013904223u;
+    return Real(state >> 8) / Real(1u << 23) - 1.0;
+  };
+  for (Index i = 0; i <= n; ++i)
+    for (Index j = 0; j <= n + 1; ++j)
+      for (Index k = 0; k <= n + 2; ++k) {
+        const Real a = Real(i) / n, b = Real(j) / n, c = Real(k) / n;
+        Eigen::Vector3d x(a + 0.05 * std::sin(2 * pi * b) * std::sin(pi * c), b + 0.05 * std::sin(pi * a * c),
+                          c + 0.04 * std::sin(2 * pi * a) * std::sin(pi * b));
+        for (int d = 0; d < 3; ++d) x[d] += 0.15 * noise() / Real(n);
+        g.set_node({i, j, k}, x);
+      }
+  return g;
+}
+
+/// A rigid motion of 3D space: rotation by `angle` about `axis` through `pivot`, translated by
+/// `shift`, with angular velocity omega and pivot velocity v.
+mesh::RigidMotion<3> motion_3d(const Eigen::Vector3d& axis, Real angle, const Eigen::Vector3d& omega,
+                               const Eigen::Vector3d& v, const Eigen::Vector3d& pivot, const Eigen::Vector3d& shift) {
+  mesh::RigidMotion<3> m;
+  m.rotation = Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+  m.pivot = pivot;
+  m.displacement = shift;
+  m.velocity = v;
+  m.spin << 0, -omega[2], omega[1], omega[2], 0, -omega[0], -omega[1], omega[0], 0;
+  return m;
+}
+
+/// Largest |sum of the face speeds of a cell| over the largest |face speed| of the cell;
+/// `centre_only`: the face speeds without the twist term (x_t at the face centre only).
+Real gcl_defect_3d(const mesh::CurvilinearGeometry<3>& geo, const mesh::RigidMotion<3>& m, bool centre_only) {
+  const Eigen::Vector3d omega(m.spin(2, 1), m.spin(0, 2), m.spin(1, 0));
+  Real worst = 0;
+  solver::for_each_cell<3>(geo.cells(), [&](const std::array<Index, 3>& c) {
+    Real sum = 0, scale = 0;
+    for (int d = 0; d < 3; ++d) {
+      auto hi = c;
+      hi[d] += 1;
+      auto lt = [&](const std::array<Index, 3>& f) {
+        const auto& face = geo.face(d, f);
+        return centre_only ? -geo.face_velocity(d, f).dot(face.normal) : face.lt;
+      };
+      sum += lt(hi) - lt(c);
+      scale = std::max({scale, std::abs(lt(hi)), std::abs(lt(c))});
+    }
+    worst = std::max(worst, std::abs(sum) / std::max(scale, 1e-300));
+  });
+  (void)omega;
+  return worst;
+}
+}  // namespace
+
+TEST_CASE("3D: face speeds of every cell of a twisted grid sum to zero for any rigid motion", "[mesh][moving][3d]") {
+  const auto g = twisted_grid(6, 7);
+  mesh::CurvilinearGeometry<3> ref(g), geo(g);
+  Real worst = 0, worst_centre = 0;
+  for (int k = 0; k < 4; ++k) {
+    const auto m = motion_3d(Eigen::Vector3d(1, 2 - k, 3), 0.3 * (k + 1), Eigen::Vector3d(0.7, -0.4 + 0.3 * k, 1.1),
+                             Eigen::Vector3d(0.2, -0.1, 0.3 * k), Eigen::Vector3d(0.5, 0.4, 0.3),
+                             Eigen::Vector3d(0.01 * k, 0.2, -0.1));
+    geo.move(m);
+    worst = std::max(worst, gcl_defect_3d(geo, m, false));
+    worst_centre = std::max(worst_centre, gcl_defect_3d(geo, m, true));
+    solver::for_each_cell<3>(geo.cells(), [&](const std::array<Index, 3>& c) { CHECK(geo.volume(c) == ref.volume(c)); });
+  }
+  INFO("largest |sum of face speeds| / largest face speed of a cell: " << worst << " (centre formula alone: "
+                                                                        << worst_centre << ")");
+  CHECK(worst < 1e-13);
+  // the test can fail: the face-centre formula alone, exact on planar parallelograms, is not on
+  // these faces
+  CHECK(worst_centre > 1e-5);
+}
+
+TEST_CASE("3D: an extruded grid in in-plane pitch and plunge has the centre formula's face speeds bit for bit",
+          "[mesh][moving][3d]") {
+  mesh::StructuredGrid<2> g2({12, 5});
+  for (Index i = 0; i <= 12; ++i)
+    for (Index j = 0; j <= 5; ++j) {
+      const Real th = -2 * pi * Real(i % 12) / 12, r = 0.5 + 0.3 * j + 0.02 * std::sin(3.0 * i);
+      g2.set_node({i, j}, Eigen::Vector2d(r * std::cos(th), 0.8 * r * std::sin(th)));
+    }
+  mesh::StructuredGrid<3> g({12, 5, 3});
+  for (Index i = 0; i <= 12; ++i)
+    for (Index j = 0; j <= 5; ++j)
+      for (Index k = 0; k <= 3; ++k) {
+        const auto x = g2.node({i, j});
+        g.set_node({i, j, k}, Eigen::Vector3d(x[0], x[1], 0.1 * k));
+      }
+  mesh::CurvilinearGeometry<3> geo(g);
+  const auto m = mesh::pitch_plunge(3 * deg, 0.02, 0.4, -0.3, Eigen::Vector3d(0.25, 0, 0));
+  geo.move(m);
+  int differ = 0;
+  for (int d = 0; d < 3; ++d) {
+    std::array<Index, 3> shape = geo.cells();
+    shape[d] += 1;
+    solver::for_each_cell<3>(shape, [&](const std::array<Index, 3>& f) {
+      if (geo.face(d, f).lt != -geo.face_velocity(d, f).dot(geo.face(d, f).normal)) ++differ;
+    });
+  }
+  CHECK(differ == 0);
+  CHECK(gcl_defect_3d(geo, m, false) < 1e-13);
+  // the 3D motion is the 2D one in every plane
+  const auto m2 = mesh::pitch_plunge(3 * deg, 0.02, 0.4, -0.3, Eigen::Vector2d(0.25, 0));
+  const Eigen::Vector3d x(0.7, -0.2, 0.35);
+  const Eigen::Vector2d x2 = m2.position(Eigen::Vector2d(0.7, -0.2));
+  CHECK((m.position(x) - Eigen::Vector3d(x2[0], x2[1], 0.35)).norm() == 0);
+  const Eigen::Vector2d v2 = m2.velocity_at(x2);
+  CHECK((m.velocity_at(m.position(x)) - Eigen::Vector3d(v2[0], v2[1], 0)).norm() < 1e-15);
 }
 
 namespace {
