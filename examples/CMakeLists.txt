@@ -38,7 +38,7 @@ hilde_add_driver_lib(isentropic_vortex)
 hilde_add_driver_lib(steady_airfoil)
 hilde_add_driver_lib(flat_plate)
 hilde_add_driver_lib(lco2d steady_airfoil)  # lco2d's solver and airfoil set-up are steady_airfoil's
-hilde_add_driver_lib(lco3d steady_airfoil)  # the 3D solver (lco3d/lib/solver3d.hpp); its tests use steady_airfoil's section
+hilde_add_driver_lib(lco3d lco2d)  # the 3D solver; lco2d's loop and case keys, steady_airfoil's section
 
 add_library(hilde_examples_lib INTERFACE)
 target_link_libraries(hilde_examples_lib INTERFACE ${HILDE_DRIVER_LIBS})

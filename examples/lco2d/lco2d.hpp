@@ -11,6 +11,7 @@
 #include <csignal>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hilde/core/types.hpp"
@@ -85,7 +86,7 @@ struct Lco2dConfig {
   std::string label = "Case E (M = 0.768, initial pitch 0.05 deg, alpha_0 = 0.75 deg)";
 };
 
-[[nodiscard]] Lco2dConfig read_lco2d_case(io::CaseFile& cf);
+[[nodiscard]] Lco2dConfig read_lco2d_case(io::CaseFile& cf, std::string_view default_directory = "lco2d_out");
 [[nodiscard]] std::string lco2d_key_table();
 [[nodiscard]] Lco2dConfig default_lco2d_config();  ///< the built-in full Case E (lco2d --full)
 /// The README's quick case: Case E on a coarse grid for a short record (lco2d without --case).
@@ -151,6 +152,11 @@ struct Lco2dResult {
 [[nodiscard]] Lco2dResult run_lco2d(const Lco2dConfig& cfg, const LcoHooks& hooks = {}, const std::string& restart = "");
 
 void add_lco2d_summary(io::Summary& s, const Lco2dConfig& cfg, const Lco2dResult& r);
+/// The drivers' console (lco2d, lco3d): messages and progress lines on stdout, flushed; Ctrl-C
+/// stops after the current step.
+[[nodiscard]] LcoHooks console_lco_hooks();
+/// The end-of-run report of lco2d and lco3d on stdout.
+void print_lco_result(const Lco2dResult& r);
 
 /// The history CSV header (docs/plots/plot_lco.py reads it).
 inline constexpr const char* lco_history_header =

@@ -37,19 +37,7 @@ int run(int argc, char** argv) {
   if (cl.has("out")) cfg.directory = *cl.value("out");
   if (cl.has("t-end")) cfg.t_end = cl.real_or("t-end", cfg.t_end, 1e-12, 1e12);
 
-  ex::LcoHooks hooks;
-  hooks.stop = ex::install_stop_on_sigint();
-  hooks.message = [](const std::string& s) {
-    fmt::print("{}\n", s);
-    std::fflush(stdout);
-  };
-  hooks.progress = [](const ex::LcoProgress& p) {
-    fmt::print("step {:7d}  t {:9.3f}  h {:+.4f} mm  alpha {:+.4f} deg  cl {:+.5f}  cm {:+.5f}  inner {:3d}  "
-               "{:.2f} s/step  {:.0f} min to {}  | {}\n",
-               p.step, p.t, p.h_mm, p.alpha_deg, p.cl, p.cm, p.inner, p.seconds_per_step, p.eta_seconds / 60, p.eta_to,
-               p.lco);
-    std::fflush(stdout);
-  };
+  const ex::LcoHooks hooks = ex::console_lco_hooks();
   fmt::print("case: {} ({})\n", cfg.label, cfg.source);
   if (cfg.source == "<built-in quick case>")
     fmt::print("note: the quick case runs Case E on a coarse {} x {} grid to t = {} only (a demonstration, not the "
@@ -57,23 +45,7 @@ int run(int argc, char** argv) {
                cfg.airfoil.ni, cfg.airfoil.nj, cfg.t_end);
   const ex::Lco2dResult r = ex::run_lco2d(cfg, hooks, cl.string_or("restart", ""));
 
-  fmt::print("stop: {} ({})\n", r.stop, r.stop_detail);
-  fmt::print("{} steps to t = {:.2f}: {:.1f} s ({:.3f} s/step), inner iterations mean {:.2f}, max {}, cap hit {} "
-             "times; checkpoint {:.1f} MB in {:.3f} s\n",
-             r.steps, r.t, r.wall_seconds, r.seconds_per_step,
-             r.steps ? double(r.inner_total) / double(r.steps) : 0.0, r.inner_max, r.inner_capped,
-             double(r.checkpoint_bytes) / 1e6, r.checkpoint_seconds);
-  fmt::print("wind-off coupled frequencies: {:.4f}, {:.4f} (U/c), U_inf = {:.1f} m/s\n", r.wind_off_frequency_1,
-             r.wind_off_frequency_2, r.u_inf);
-  fmt::print("oscillation: {} ({} complete cycles, last relative amplitude change {:+.2e})\n", r.status,
-             r.cycles.size(), r.last_relative_change);
-  if (!r.cycles.empty())
-    fmt::print("{} cycles: h = {:.4f} mm, alpha = {:.4f} deg, f = {:.2f} Hz, phase alpha-h = {:.1f} deg, mean "
-               "alpha = {:.4f} deg, mean h = {:.4f} mm, mean cl = {:.4f}, mean cm = {:.4f}\n",
-               r.lco_converged ? "converged LCO over the last" : "NOT converged; means over the last", r.converged.h_mm,
-               r.converged.alpha_deg, r.converged.frequency_hz, r.converged.phase_deg, r.converged.mean_alpha_deg,
-               r.converged.mean_h_mm, r.converged.mean_cl, r.converged.mean_cm);
-  for (const auto& f : r.files) fmt::print("wrote {}\n", f);
+  ex::print_lco_result(r);
   if (const auto s = cl.value("summary")) {
     hilde::io::Summary sum;
     ex::add_lco2d_summary(sum, cfg, r);

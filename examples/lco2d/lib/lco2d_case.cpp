@@ -19,7 +19,7 @@ std::string structure_kind_key(StructureKind k) {
   return "?";
 }
 
-Lco2dConfig read_lco2d_case(io::CaseFile& cf) {
+Lco2dConfig read_lco2d_case(io::CaseFile& cf, std::string_view default_directory) {
   Lco2dConfig c;
   c.source = cf.name();
   SteadyAirfoilConfig& a = c.airfoil;
@@ -221,7 +221,7 @@ Lco2dConfig read_lco2d_case(io::CaseFile& cf) {
   c.wall_hours = cf.real("stop.wall_hours", io::Range::closed(0, 1e4), 0.0,
                          "stop (with a checkpoint) after this wall-clock time; 0: no limit [h]");
   // [output]
-  c.directory = cf.path("output.directory", "lco2d_out", "folder of the output files (created); --out overrides it [folder]")
+  c.directory = cf.path("output.directory", default_directory, "folder of the output files (created); --out overrides it [folder]")
                     .string();
   c.every = cf.integer("output.every", io::IntRange::closed(0, 100000000), 100,
                        "progress line every this many physical steps; 0: none [-]");

@@ -80,23 +80,45 @@ structure::PrescribedMotionParameters prescribed_motion_parameters(const Lco2dCo
   return mp;
 }
 
-std::vector<std::vector<io::VtkArray>> field_arrays(const std::vector<solver::BlockField<2>>& state, Real gamma,
-                                                    Real rho, Real u2, Real p) {
+namespace {
+template <int D>
+std::vector<std::vector<io::VtkArray>> field_arrays_of(const std::vector<solver::BlockField<D>>& state, Real gamma,
+                                                       Real rho, Real u2, Real p) {
   std::vector<std::vector<io::VtkArray>> fields;
   const Real q_inf = 0.5 * rho * u2;
   for (const auto& q : state) {
-    auto arrays = io::flow_cell_arrays<2>(q, gamma);
+    auto arrays = io::flow_cell_arrays<D>(q, gamma);
     io::VtkArray cp{"cp", 1, arrays[2].values};
     for (Real& v : cp.values) v = (v - p) / q_inf;
     arrays.push_back(std::move(cp));
-    if (q.n_vars() > 4) {  // RANS: the SA variable
-      io::VtkArray nt{"nu_tilde", 1, {}};
-      solver::for_each_cell<2>(q.cells(), [&](const std::array<Index, 2>& i) { nt.values.push_back(q.cell(i)[4] / q.cell(i)[0]); });
-      arrays.push_back(std::move(nt));
-    }
+    if (q.n_vars() > D + 2)  // RANS: the SA variable, in VTK's cell order as the other arrays
+      arrays.push_back(io::make_cell_array<D>("nu_tilde", 1, q.cells(), [&](const std::array<Index, D>& i, Real* o) {
+        o[0] = q.cell(i)[D + 2] / q.cell(i)[0];
+      }));
     fields.push_back(std::move(arrays));
   }
   return fields;
+}
+
+template <int D>
+std::vector<mesh::StructuredGrid<D>> moved_blocks_of(const mesh::MultiBlockGrid<D>& g, const mesh::RigidMotion<D>& m) {
+  std::vector<mesh::StructuredGrid<D>> out = g.blocks;
+  for (auto& b : out) {
+    std::array<Index, D> nodes{};
+    for (int d = 0; d < D; ++d) nodes[d] = b.nodes(d);
+    solver::for_each_cell<D>(nodes, [&](const std::array<Index, D>& i) { b.set_node(i, m.position(b.node(i))); });
+  }
+  return out;
+}
+}  // namespace
+
+std::vector<std::vector<io::VtkArray>> field_arrays(const std::vector<solver::BlockField<2>>& state, Real gamma,
+                                                    Real rho, Real u2, Real p) {
+  return field_arrays_of<2>(state, gamma, rho, u2, p);
+}
+std::vector<std::vector<io::VtkArray>> field_arrays(const std::vector<solver::BlockField<3>>& state, Real gamma,
+                                                    Real rho, Real u2, Real p) {
+  return field_arrays_of<3>(state, gamma, rho, u2, p);
 }
 
 std::string history_line(const LcoHistoryRow& x) {
@@ -153,11 +175,10 @@ std::string describe(const analysis::OscillationAnalysis& a, Real u_inf) {
 }
 
 std::vector<mesh::StructuredGrid<2>> moved_blocks(const mesh::MultiBlockGrid<2>& g, const mesh::RigidMotion<2>& m) {
-  std::vector<mesh::StructuredGrid<2>> out = g.blocks;
-  for (auto& b : out)
-    for (Index i = 0; i < b.nodes(0); ++i)
-      for (Index j = 0; j < b.nodes(1); ++j) b.set_node({i, j}, m.position(b.node({i, j})));
-  return out;
+  return moved_blocks_of<2>(g, m);
+}
+std::vector<mesh::StructuredGrid<3>> moved_blocks(const mesh::MultiBlockGrid<3>& g, const mesh::RigidMotion<3>& m) {
+  return moved_blocks_of<3>(g, m);
 }
 
 void time_to_go(LcoProgress& p, const RunEnd& end, Index step, Real t, double seconds_per_step, double wall_used) {
@@ -232,3 +253,44 @@ void finish_record(Lco2dResult& r, const std::vector<LcoHistoryRow>& rows, const
 }
 
 }  // namespace hilde::examples::lco2d_detail
+
+namespace hilde::examples {
+
+LcoHooks console_lco_hooks() {
+  LcoHooks hooks;
+  hooks.stop = install_stop_on_sigint();
+  hooks.message = [](const std::string& s) {
+    fmt::print("{}\n", s);
+    std::fflush(stdout);
+  };
+  hooks.progress = [](const LcoProgress& p) {
+    fmt::print("step {:7d}  t {:9.3f}  h {:+.4f} mm  alpha {:+.4f} deg  cl {:+.5f}  cm {:+.5f}  inner {:3d}  "
+               "{:.2f} s/step  {:.0f} min to {}  | {}\n",
+               p.step, p.t, p.h_mm, p.alpha_deg, p.cl, p.cm, p.inner, p.seconds_per_step, p.eta_seconds / 60, p.eta_to,
+               p.lco);
+    std::fflush(stdout);
+  };
+  return hooks;
+}
+
+void print_lco_result(const Lco2dResult& r) {
+  fmt::print("stop: {} ({})\n", r.stop, r.stop_detail);
+  fmt::print("{} steps to t = {:.2f}: {:.1f} s ({:.3f} s/step), inner iterations mean {:.2f}, max {}, cap hit {} "
+             "times; checkpoint {:.1f} MB in {:.3f} s\n",
+             r.steps, r.t, r.wall_seconds, r.seconds_per_step,
+             r.steps ? double(r.inner_total) / double(r.steps) : 0.0, r.inner_max, r.inner_capped,
+             double(r.checkpoint_bytes) / 1e6, r.checkpoint_seconds);
+  fmt::print("wind-off coupled frequencies: {:.4f}, {:.4f} (U/c), U_inf = {:.1f} m/s\n", r.wind_off_frequency_1,
+             r.wind_off_frequency_2, r.u_inf);
+  fmt::print("oscillation: {} ({} complete cycles, last relative amplitude change {:+.2e})\n", r.status,
+             r.cycles.size(), r.last_relative_change);
+  if (!r.cycles.empty())
+    fmt::print("{} cycles: h = {:.4f} mm, alpha = {:.4f} deg, f = {:.2f} Hz, phase alpha-h = {:.1f} deg, mean "
+               "alpha = {:.4f} deg, mean h = {:.4f} mm, mean cl = {:.4f}, mean cm = {:.4f}\n",
+               r.lco_converged ? "converged LCO over the last" : "NOT converged; means over the last", r.converged.h_mm,
+               r.converged.alpha_deg, r.converged.frequency_hz, r.converged.phase_deg, r.converged.mean_alpha_deg,
+               r.converged.mean_h_mm, r.converged.mean_cl, r.converged.mean_cm);
+  for (const auto& f : r.files) fmt::print("wrote {}\n", f);
+}
+
+}  // namespace hilde::examples

@@ -38,6 +38,8 @@ inline constexpr Real chord_m = 0.3;
 /// io::flow_cell_arrays, then c_p and nu_tilde) for a free stream of density rho, speed^2 u2, pressure p.
 [[nodiscard]] std::vector<std::vector<io::VtkArray>> field_arrays(const std::vector<solver::BlockField<2>>& state,
                                                                  Real gamma, Real rho, Real u2, Real p);
+[[nodiscard]] std::vector<std::vector<io::VtkArray>> field_arrays(const std::vector<solver::BlockField<3>>& state,
+                                                                 Real gamma, Real rho, Real u2, Real p);
 
 /// One history.csv line (with its newline) of a step.
 [[nodiscard]] std::string history_line(const LcoHistoryRow& x);
@@ -54,6 +56,8 @@ inline constexpr Real chord_m = 0.3;
 /// The grid blocks at the current position of the motion (for the field snapshots).
 [[nodiscard]] std::vector<mesh::StructuredGrid<2>> moved_blocks(const mesh::MultiBlockGrid<2>& g,
                                                                const mesh::RigidMotion<2>& m);
+[[nodiscard]] std::vector<mesh::StructuredGrid<3>> moved_blocks(const mesh::MultiBlockGrid<3>& g,
+                                                               const mesh::RigidMotion<3>& m);
 
 /// Where the run ends, for the time to go: the step count of stop.t_end, and when the LCO has
 /// converged the end of the snapshot cycle; the wall-time limit if it comes first.

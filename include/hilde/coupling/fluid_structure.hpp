@@ -1,4 +1,4 @@
-// Fluid-structure coupling of a 2D flow solver on a rigidly moving grid with a structural model
+// Fluid-structure coupling of a 2D or 3D flow solver on a rigidly moving grid with a structural model
 // (structure/): paper section 5. The grid moves with the airfoil (pitch about the elastic axis,
 // plunge), the loads are the flow's c_l and c_m about the moved elastic axis.
 //   full:  inside every pseudo iteration of a physical step, one flow iteration, the loads of the
@@ -67,12 +67,14 @@ struct StepReport {
   Index structure_iterations = 0;
 };
 
-/// Couples `Flow` (a CoupledFlow, coupling/concepts.hpp: solver::MultiBlockSolver in 2D) with the
-/// structural model `St`. Holds references: both
-/// must outlive it.
+/// Couples `Flow` (a CoupledFlow, coupling/concepts.hpp: solver::MultiBlockSolver in 2D or 3D) with
+/// the structural model `St`. Holds references: both must outlive it. In 3D the pitch is about the
+/// axis through the elastic axis parallel to z, the plunge along y (mesh::pitch_plunge).
 template <CoupledFlow Flow, structure::StructuralModel St>
 class FluidStructure {
  public:
+  static constexpr int dim = flow_motion_t<Flow>::dim;
+
   FluidStructure(Flow& flow, St& structure, CouplingOptions options = {})
       : m_flow(flow), m_structure(structure), m_options(options) {
     m_options.validate();
@@ -150,15 +152,17 @@ class FluidStructure {
 
   /// The rigid grid motion of a pose: pitch (plus the fixed incidence) about the elastic axis,
   /// then plunge.
-  [[nodiscard]] mesh::RigidMotion<2> motion_of(const structure::Pose& p) const {
-    return mesh::pitch_plunge(p.alpha + m_options.incidence, p.h, p.alpha_dot, p.h_dot,
-                              Eigen::Matrix<Real, 2, 1>(m_options.elastic_axis_x, m_options.elastic_axis_y));
+  [[nodiscard]] mesh::RigidMotion<dim> motion_of(const structure::Pose& p) const {
+    Eigen::Matrix<Real, dim, 1> ea = Eigen::Matrix<Real, dim, 1>::Zero();
+    ea[0] = m_options.elastic_axis_x;
+    ea[1] = m_options.elastic_axis_y;
+    return mesh::pitch_plunge(p.alpha + m_options.incidence, p.h, p.alpha_dot, p.h_dot, ea);
   }
 
  private:
   void place() { m_flow.set_motion(motion_of(m_structure.pose())); }
   [[nodiscard]] auto current_forces() const {
-    const Eigen::Matrix<Real, 2, 1> ea = m_flow.motion().pivot_position();
+    const Eigen::Matrix<Real, dim, 1> ea = m_flow.motion().pivot_position();
     return m_flow.forces(m_options.chord, ea[0], ea[1]);
   }
   template <class Forces>

@@ -1,0 +1,182 @@
+// The lco3d driver through its facade (issue 19): the 3D coupled run on the NLR 7301 section's
+// 65 x 33 grid extruded over 4 span cells (periodic) follows lco2d's motion step by step (a
+// spanwise-uniform flow; the 3D inner iterations converge to the same 4 orders), restarts exactly
+// (N + N steps == 2N, history and checkpoint bit for bit), refuses another span's or lco2d's
+// checkpoint, and its case errors name the key; docs/cases.md holds its key table.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "hilde/io/case_error.hpp"
+#include "lco2d/lco2d.hpp"
+#include "lco3d/lco3d.hpp"
+#include "support/airfoils.hpp"
+
+using namespace hilde;
+namespace ex = hilde::examples;
+
+namespace {
+
+std::filesystem::path scratch() {
+  const auto d = std::filesystem::temp_directory_path() / "hilde_lco3d_tests";
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  REQUIRE(f.good());
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+std::string write_case(const std::string& name, const std::string& text) {
+  const auto p = scratch() / name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p.string();
+}
+
+/// lco2d's tiny test case (coarse grid, large step, loose inner tolerance) as lco2d and lco3d text.
+/// max_inner: 8 for a fast run that still moves the airfoil; 50 (lco2d's default) converges every
+/// step to the 4 orders.
+std::string tiny_text(Real t_end, const std::string& extra = "", int max_inner = 8) {
+  return "[geometry]\ncoordinates = \"" + test_support::nlr7301_path() +
+         "\"\n[grid]\nni = 65\nnj = 33\nblocks = [2, 1]\n" + extra +
+         "[structure]\ninitial_pitch_deg = 1.0\n[time]\ndt = 0.05\nmax_inner = " + std::to_string(max_inner) +
+         "\ncfl = 100\ncfl_ramp = 10\n[stop]\nt_end = " + std::to_string(t_end) +
+         "\n[output]\nevery = 0\ncheckpoint_every = 3\nplots = false\n";
+}
+
+ex::Lco3dConfig tiny3d(const std::string& out, Real t_end, const std::string& span = "nk = 5\nspan = 0.5\nspan_blocks = 1\n",
+                       int max_inner = 8) {
+  auto c = ex::load_lco3d_case(write_case("tiny3d_" + out + ".toml", tiny_text(t_end, span, max_inner)));
+  c.base.directory = (scratch() / out).string();
+  return c;
+}
+
+struct Row {
+  Real h = 0, alpha = 0, cl = 0, cm = 0;
+  int inner = 0;
+};
+std::vector<Row> rows_of(const std::filesystem::path& history) {
+  std::ifstream f(history);
+  std::string line;
+  std::getline(f, line);  // header: step,t,h,h_mm,alpha_deg,cl,cd,cm,inner,...
+  std::vector<Row> out;
+  while (std::getline(f, line)) {
+    std::vector<std::string> v;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) v.push_back(x);
+    REQUIRE(v.size() >= 9);
+    out.push_back({std::stod(v[2]), std::stod(v[4]), std::stod(v[5]), std::stod(v[7]), std::stoi(v[8])});
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("lco3d: a spanwise-uniform run follows lco2d's motion step by step", "[regression][lco3d][3d]") {
+  auto c2 = ex::load_lco2d_case(write_case("tiny2d_same.toml", tiny_text(0.4, "", 50)));
+  c2.directory = (scratch() / "same2d").string();
+  const auto r2 = ex::run_lco2d(c2);
+  const auto r3 = ex::run_lco3d(tiny3d("same3d", 0.4, "nk = 5\nspan = 0.5\nspan_blocks = 1\n", 50), {}, "");
+  REQUIRE(r2.steps == 8);
+  REQUIRE(r3.steps == 8);
+  CHECK(r3.cells == 4 * r2.cells);
+  const auto a = rows_of(scratch() / "same2d" / "history.csv"), b = rows_of(scratch() / "same3d" / "history.csv");
+  REQUIRE(a.size() == 8);
+  REQUIRE(b.size() == 8);
+  Real dh = 0, da = 0, dcl = 0, dcm = 0, hmax = 0, amax = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    dh = std::max(dh, std::abs(a[k].h - b[k].h));
+    da = std::max(da, std::abs(a[k].alpha - b[k].alpha));
+    dcl = std::max(dcl, std::abs(a[k].cl - b[k].cl));
+    dcm = std::max(dcm, std::abs(a[k].cm - b[k].cm));
+    hmax = std::max(hmax, std::abs(a[k].h));
+    amax = std::max(amax, std::abs(a[k].alpha - a[0].alpha));
+  }
+  INFO("largest differences 3D - 2D: h " << dh << " (of " << hmax << "), alpha " << da << " deg (moved " << amax
+                                          << "), cl " << dcl << ", cm " << dcm);
+  // both converge every step to the 4 orders of the L2 criterion; within a step the iterates differ
+  // by what the 3D left-hand side's coupling of the span planes changes (measured 2026-12-22:
+  // h 6.9e-11 of 4.2e-7, alpha 4.9e-8 deg of a 6.2e-3 deg motion, cl 3.0e-6, cm 1.2e-6)
+  CHECK(hmax > 1e-7);    // the airfoil moved
+  CHECK(amax > 1e-3);
+  CHECK(dh < 1e-3 * hmax);
+  CHECK(da < 1e-6);
+  CHECK(dcl < 3e-5);
+  CHECK(dcm < 1e-5);
+}
+
+TEST_CASE("lco3d: N steps + restart + N steps == 2N steps, bit for bit; foreign checkpoints refused",
+          "[regression][lco3d][3d]") {
+  const auto whole = ex::run_lco3d(tiny3d("whole", 0.3), {}, "");
+  REQUIRE(whole.steps == 6);
+  (void)ex::run_lco3d(tiny3d("split", 0.15), {}, "");
+  const auto ck = (scratch() / "split" / "checkpoint.bin").string();
+  const auto second = ex::run_lco3d(tiny3d("split", 0.3), {}, ck);
+  REQUIRE(second.steps == 6);
+  CHECK(slurp(scratch() / "whole" / "history.csv") == slurp(scratch() / "split" / "history.csv"));
+  CHECK(slurp(scratch() / "whole" / "checkpoint.bin") == slurp(ck));
+  // another span is another case
+  CHECK_THROWS_WITH(ex::run_lco3d(tiny3d("other", 0.3, "nk = 5\nspan = 0.6\nspan_blocks = 1\n"), {}, ck),
+                    Catch::Contains("written for another case"));
+  // an lco2d checkpoint is not an lco3d one
+  auto c2 = ex::load_lco2d_case(write_case("tiny2d_ck.toml", tiny_text(0.1)));
+  c2.directory = (scratch() / "ck2d").string();
+  (void)ex::run_lco2d(c2);
+  CHECK_THROWS_WITH(ex::run_lco3d(tiny3d("from2d", 0.3), {}, (scratch() / "ck2d" / "checkpoint.bin").string()),
+                    Catch::Contains("not an lco3d checkpoint"));
+}
+
+TEST_CASE("lco3d: case errors name the key", "[regression][lco3d][case]") {
+  auto error_of = [](const std::string& span) -> io::CaseError {
+    try {
+      (void)ex::load_lco3d_case(write_case("bad3d.toml", tiny_text(0.1, span)));
+    } catch (const io::CaseError& e) {
+      return e;
+    }
+    FAIL("no case error for: " << span);
+    throw;
+  };
+  CHECK(error_of("nk = 1\n").key() == "grid.nk");
+  CHECK(error_of("span = 0.0\n").key() == "grid.span");
+  CHECK(error_of("nk = 9\nspan_blocks = 3\n").key() == "grid.span_blocks");
+  CHECK_THAT(std::string(error_of("nk = 9\nspan_blocks = 3\n").what()), Catch::Contains("8 cells do not make 3 blocks"));
+  CHECK(error_of("span_boundary = \"open\"\n").key() == "grid.span_boundary");
+  CHECK(error_of("spam = 1\n").key() == "grid.spam");
+  try {
+    (void)ex::load_lco3d_case(write_case("bad3d_vx.toml", "[flow]\nvortex_correction = true\n" + tiny_text(0.1)));
+    FAIL("flow.vortex_correction accepted");
+  } catch (const io::CaseError& e) {
+    CHECK(e.key() == "flow.vortex_correction");
+  }
+  try {
+    (void)ex::load_lco3d_case(write_case("bad3d_lam.toml", "[flow]\nmodel = \"laminar\"\n" + tiny_text(0.1)));
+    FAIL("flow.model = laminar accepted");
+  } catch (const io::CaseError& e) {
+    CHECK(e.key() == "flow.model");
+  }
+}
+
+TEST_CASE("lco3d: docs/cases.md holds the driver's key table", "[regression][lco3d][case]") {
+  const auto doc = std::filesystem::path(__FILE__).parent_path() / ".." / ".." / "docs" / "cases.md";
+  const std::string text = slurp(doc);
+  // lco2d's rows are in lco2d's table, the span's and lco3d's output.directory in lco3d's section:
+  // every row of the driver's table is in the file
+  const std::string table = ex::lco3d_key_table();
+  std::stringstream rows(table);
+  int n = 0;
+  for (std::string row; std::getline(rows, row); ++n) {
+    INFO("a row of lco3d --list-keys not in docs/cases.md:\n" << row);
+    CHECK(text.find(row + "\n") != std::string::npos);
+  }
+  CHECK(n > 80);
+}
