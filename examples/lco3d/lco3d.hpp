@@ -1,12 +1,13 @@
 // lco3d: the aeroelastic LCO of lco2d on a 3D O-H grid, the section's O-grid extruded in span
 // (issue 19). The same case-file keys as lco2d (docs/cases.md) plus the span's; the coupled loop
 // is lco2d's (lco2d/lib/lco_run_impl.hpp) with the 3D solver (lco3d/lib/solver3d.hpp). Turbulence:
-// SA for now (DES in 3D is the next step of the issue).
+// SA, DES97 or DDES (turbulence.model), one solver configuration for the three.
 #pragma once
 
 #include <string>
 
 #include "hilde/mesh/extrude.hpp"
+#include "hilde/turbulence/des.hpp"
 #include "lco2d/lco2d.hpp"
 
 namespace hilde::examples {
@@ -15,7 +16,12 @@ namespace hilde::examples {
 struct Lco3dConfig {
   Lco2dConfig base;
   mesh::Extrusion span;  ///< grid.span, grid.nk, grid.span_blocks, grid.span_boundary
+  turbulence::HybridMode turbulence = turbulence::HybridMode::rans;  ///< turbulence.model: sa, des97, ddes
+  turbulence::DesConstants des;                                     ///< turbulence.c_des
 };
+
+/// "sa", "des97", "ddes".
+[[nodiscard]] std::string turbulence_key(turbulence::HybridMode m);
 
 /// Reads the keys of an lco3d case (lco2d's and the span's) from cf; cf.finish() is the caller's.
 [[nodiscard]] Lco3dConfig read_lco3d_case(io::CaseFile& cf);
@@ -26,8 +32,9 @@ struct Lco3dConfig {
 [[nodiscard]] Lco3dConfig full_lco3d_config();
 /// The case-file keys as a Markdown table (--list-keys).
 [[nodiscard]] std::string lco3d_key_table();
-/// The extrusion in the checkpoint's fingerprint (a 3D checkpoint continues only its own span).
-[[nodiscard]] std::string span_fingerprint(const mesh::Extrusion& e);
+/// The extrusion and the turbulence model in the checkpoint's fingerprint (a 3D checkpoint
+/// continues only its own span and model).
+[[nodiscard]] std::string span_fingerprint(const Lco3dConfig& c);
 
 /// Runs the case (from `restart`, a checkpoint of the same case, when not empty).
 [[nodiscard]] Lco2dResult run_lco3d(const Lco3dConfig& cfg, const LcoHooks& hooks, const std::string& restart);

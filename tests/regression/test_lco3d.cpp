@@ -15,6 +15,7 @@
 
 #include "hilde/io/case_error.hpp"
 #include "lco2d/lco2d.hpp"
+#include "lco2d/lib/lco_run_impl.hpp"
 #include "lco3d/lco3d.hpp"
 #include "support/airfoils.hpp"
 
@@ -136,6 +137,38 @@ TEST_CASE("lco3d: N steps + restart + N steps == 2N steps, bit for bit; foreign 
                     Catch::Contains("not an lco3d checkpoint"));
 }
 
+TEST_CASE("lco3d: DDES runs the coupled loop and restarts exactly; SA and DDES checkpoints refuse each other",
+          "[regression][lco3d][3d][des]") {
+  const std::string ddes = "nk = 5\nspan = 0.5\nspan_blocks = 1\n[turbulence]\nmodel = \"ddes\"\n";
+  const auto whole = ex::run_lco3d(tiny3d("ddes_whole", 0.2, ddes), {}, "");
+  REQUIRE(whole.steps == 4);
+  (void)ex::run_lco3d(tiny3d("ddes_split", 0.1, ddes), {}, "");
+  const auto ck = (scratch() / "ddes_split" / "checkpoint.bin").string();
+  (void)ex::run_lco3d(tiny3d("ddes_split", 0.2, ddes), {}, ck);
+  CHECK(slurp(scratch() / "ddes_whole" / "history.csv") == slurp(scratch() / "ddes_split" / "history.csv"));
+  CHECK_THROWS_WITH(ex::run_lco3d(tiny3d("ddes_as_sa", 0.2), {}, ck), Catch::Contains("written for another case"));
+}
+
+TEST_CASE("lco3d: the RANS/LES switch goes into VTK's cell order", "[regression][lco3d][des]") {
+  // a 2 x 3 x 4 block whose switch values number the cells in the solver's order (last axis fastest)
+  std::vector<solver::BlockField<3>> state;
+  state.emplace_back(std::array<Index, 3>{2, 3, 4}, 0, 6);
+  std::vector<std::vector<Real>> sw(1);
+  for (int c = 0; c < 24; ++c) sw[0].insert(sw[0].end(), {Real(c), Real(100 + c)});
+  std::vector<std::vector<io::VtkArray>> fields(1);
+  ex::lco2d_detail::add_des_switch<3>(fields, state, sw);
+  REQUIRE(fields[0].size() == 2);
+  CHECK(fields[0][0].name == "des_les");
+  CHECK(fields[0][1].name == "des_fd");
+  // VTK: the first axis fastest
+  for (Index k = 0, at = 0; k < 4; ++k)
+    for (Index j = 0; j < 3; ++j)
+      for (Index i = 0; i < 2; ++i, ++at) {
+        CHECK(fields[0][0].values[std::size_t(at)] == Real((i * 3 + j) * 4 + k));
+        CHECK(fields[0][1].values[std::size_t(at)] == Real(100 + (i * 3 + j) * 4 + k));
+      }
+}
+
 TEST_CASE("lco3d: case errors name the key", "[regression][lco3d][case]") {
   auto error_of = [](const std::string& span) -> io::CaseError {
     try {
@@ -152,6 +185,8 @@ TEST_CASE("lco3d: case errors name the key", "[regression][lco3d][case]") {
   CHECK_THAT(std::string(error_of("nk = 9\nspan_blocks = 3\n").what()), Catch::Contains("8 cells do not make 3 blocks"));
   CHECK(error_of("span_boundary = \"open\"\n").key() == "grid.span_boundary");
   CHECK(error_of("spam = 1\n").key() == "grid.spam");
+  CHECK(error_of("[turbulence]\nmodel = \"les\"\n").key() == "turbulence.model");
+  CHECK(error_of("[turbulence]\nc_des = 0.0\n").key() == "turbulence.c_des");
   try {
     (void)ex::load_lco3d_case(write_case("bad3d_vx.toml", "[flow]\nvortex_correction = true\n" + tiny_text(0.1)));
     FAIL("flow.vortex_correction accepted");

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <utility>
 #include <vector>
 
 #include "hilde/mesh/extrude.hpp"
@@ -39,6 +40,8 @@ const examples::detail::AirfoilProblem& problem() {
   return pb;
 }
 solver::Rans<viscous::Central4> physics() { return examples::detail::airfoil_rans(config(2.0)); }
+/// The same physics in 3D: SA as the hybrid model's RANS mode (SA bit for bit).
+examples::lco3d::Rans3d physics3d() { return {physics().transport, turbulence::SpalartAllmarasHybrid()}; }
 gas::IdealGas<2, 1>::Primitive free_stream_2d() {
   const auto& f = problem().free_stream;
   gas::IdealGas<2, 1>::Primitive w;
@@ -95,7 +98,7 @@ TEST_CASE("3D RANS: a spanwise-uniform state has the 2D residual and forces", "[
   for (int it = 0; it < 60; ++it) (void)s2.implicit_pseudo_step(implicit());  // a developing boundary layer
   const int span_blocks = 2;
   Solver3d s3(mesh::extrude(section(), span_of(7, span_blocks)), free_stream_3d(), gas::IdealGas<3, 1>{}, {}, {},
-              local_steps(), {}, {}, physics());
+              local_steps(), {}, {}, physics3d());
   extrude_state(s2, s3, span_blocks);
 
   auto u2 = s2.state();
@@ -165,7 +168,7 @@ TEST_CASE("3D RANS: the converged 2D flow, extruded, is a fixed point of the 3D 
   }
   const auto f2 = s2.forces(problem().chord, problem().x_ref, problem().y_ref);
   Solver3d s3(mesh::extrude(section(), span_of(4, 1)), free_stream_3d(), gas::IdealGas<3, 1>{}, {}, {}, local_steps(),
-              {}, {}, physics());
+              {}, {}, physics3d());
   extrude_state(s2, s3, 1);
   solver::ImplicitOptions io = implicit();
   io.cfl_start = io.cfl;  // no ramp: the state is converged
@@ -192,13 +195,69 @@ TEST_CASE("3D RANS: the converged 2D flow, extruded, is a fixed point of the 3D 
   CHECK(spread < 1e-9);
 }
 
+TEST_CASE("3D DDES and DES97: the RANS/LES switch of every cell; RANS at the wall", "[regression][3d][turbulence][des]") {
+  // the section extruded over 6 cells of 0.5 c: Delta is at least 0.083 c, so C_DES Delta >= 0.054,
+  // more than the boundary layer is thick after 40 iterations: DES97 and DDES switch the same cells
+  // here (outside it; measured 2 568 of 12 288); DDES's shielding inside a boundary layer that the
+  // grid resolves finer than C_DES Delta is the flat plate's test (docs/validation.md section 5)
+  auto run = [&](turbulence::HybridMode mode) {
+    examples::lco3d::Rans3d phys{physics().transport, turbulence::SpalartAllmarasHybrid(mode)};
+    Solver3d s3(mesh::extrude(section(), span_of(7, 2)), free_stream_3d(), gas::IdealGas<3, 1>{}, {}, {}, local_steps(),
+                {}, {}, phys);
+    for (int it = 0; it < 40; ++it) (void)s3.implicit_pseudo_step(implicit());
+    auto u = s3.state();
+    auto k = u;
+    s3.residual(u, k);  // the switch of this state
+    return std::pair{s3.des_switch(), s3.forces()};
+  };
+  const auto [rans, f_rans] = run(turbulence::HybridMode::rans);
+  const auto [des, f_des] = run(turbulence::HybridMode::des97);
+  const auto [ddes, f_ddes] = run(turbulence::HybridMode::ddes);
+  REQUIRE(rans.size() == 8);  // 4 x 2 blocks
+  Index cells = 0, les_des = 0, les_ddes = 0, les_rans = 0, wall_les_ddes = 0, wall_cells = 0;
+  for (std::size_t l = 0; l < ddes.size(); ++l) {
+    REQUIRE(ddes[l].size() % 2 == 0);
+    const Index n = Index(ddes[l].size() / 2);
+    cells += n;
+    for (Index c = 0; c < n; ++c) {
+      const Real le = ddes[l][2 * std::size_t(c)], fd = ddes[l][2 * std::size_t(c) + 1];
+      CHECK((le == 0 || le == 1));
+      CHECK((fd >= 0 && fd <= 1));
+      les_ddes += le == 1;
+      les_des += des[l][2 * std::size_t(c)] == 1;
+      les_rans += rans[l][2 * std::size_t(c)] == 1;
+      CHECK(rans[l][2 * std::size_t(c) + 1] == 0);
+    }
+  }
+  // the cells next to the wall (j = 0 of the blocks at the wall, the low blocks of axis 1: even 2D ids)
+  for (int b = 0; b < 8; ++b) {
+    if ((b / 2) % 2 != 0) continue;  // 2D block b / 2 = (i part, j part): j part 0 at the wall
+    const Index ni = 16, nj = 16, nk = 3;  // 64 x 32 cells in 2 x 2, 6 span cells in 2
+    for (Index i = 0; i < ni; ++i)
+      for (Index k = 0; k < nk; ++k) {
+        const std::size_t c = std::size_t((i * nj + 0) * nk + k);
+        ++wall_cells;
+        wall_les_ddes += ddes[std::size_t(b)][2 * c] == 1;
+      }
+  }
+  INFO("cells " << cells << ": LES cells DES97 " << les_des << ", DDES " << les_ddes << ", SA " << les_rans
+                << "; wall cells " << wall_cells << " of which LES in DDES " << wall_les_ddes << "; cl SA "
+                << f_rans.cl << ", DES97 " << f_des.cl << ", DDES " << f_ddes.cl);
+  CHECK(les_rans == 0);
+  CHECK(les_des > cells / 10);
+  CHECK(les_ddes > 0);
+  CHECK(les_ddes <= les_des);  // shielding only takes cells back to RANS
+  CHECK(wall_les_ddes == 0);
+  CHECK(wall_cells == 4 * 16 * 3);
+}
+
 // Verification (i) of issue 19 in full (docs/validation.md): the 3D iteration from the uniform
 // state converges to the 2D forces. Hidden (about 2 minutes); run with
 //   build/tests/hilde_regression "[.span_uniform_full]" -s
 TEST_CASE("3D RANS from the uniform state converges to the 2D forces", "[.span_uniform_full]") {
   Solver2d s2(section(), free_stream_2d(), gas::IdealGas<2, 1>{}, {}, {}, local_steps(), {}, {}, physics());
   Solver3d s3(mesh::extrude(section(), span_of(4, 1)), free_stream_3d(), gas::IdealGas<3, 1>{}, {}, {}, local_steps(),
-              {}, {}, physics());
+              {}, {}, physics3d());
   Real first2 = 0, first3 = 0, last2 = 0, last3 = 0;
   int it2 = 0, it3 = 0;
   for (; it2 < 20000 && (it2 == 0 || last2 > 1e-11 * first2); ++it2) {

@@ -38,6 +38,25 @@ inline constexpr io::Magic ck_magic = "hilde-lco2d-ck1";
 template <>
 inline constexpr io::Magic ck_magic<3> = "hilde-lco3d-ck1";
 
+/// The RANS/LES switch of a DES run as two more cell arrays per block: "des_les" (1 where the
+/// length scale is below the wall distance) and "des_fd" (DDES's shielding f_d; 0 in RANS), from
+/// the solver's per-cell values in cell order (last axis fastest) into VTK's order.
+template <int D>
+void add_des_switch(std::vector<std::vector<io::VtkArray>>& fields, const std::vector<solver::BlockField<D>>& state,
+                    const std::vector<std::vector<Real>>& sw) {
+  for (std::size_t l = 0; l < fields.size(); ++l) {
+    const auto n = state[l].cells();
+    auto flat = [&](const std::array<Index, D>& i) {
+      Index o = 0;
+      for (int d = 0; d < D; ++d) o = o * n[d] + i[d];
+      return std::size_t(o);
+    };
+    for (int part = 0; part < 2; ++part)
+      fields[l].push_back(io::make_cell_array<D>(part == 0 ? "des_les" : "des_fd", 1, n,
+                                                 [&](const std::array<Index, D>& i, Real* o) { o[0] = sw[l][2 * flat(i) + std::size_t(part)]; }));
+  }
+}
+
 /// The steady start: pseudo iterations of the steady equations at the pose `still` with the grid
 /// at rest, to startup.steady_drop_orders or startup.steady_max_iterations; figures into r.
 template <class Solver, class Say, class After>
@@ -340,9 +359,10 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
           const auto sub = dir / "snapshots";
           std::filesystem::create_directories(sub);
           const std::string name = fmt::format("phase_{:02d}.vtm", snaps_done);
-          (void)io::write_multiblock<D>((sub / name).string(), moved_blocks(grid, s.motion()),
-                                        field_arrays(s.state(), gas.gamma(), s.free_stream().rho,
-                                                     s.free_stream().u.squaredNorm(), s.free_stream().p),
+          auto fields = field_arrays(s.state(), gas.gamma(), s.free_stream().rho, s.free_stream().u.squaredNorm(),
+                                     s.free_stream().p);
+          if constexpr (requires { s.des_switch(); }) add_des_switch(fields, s.state(), s.des_switch());
+          (void)io::write_multiblock<D>((sub / name).string(), moved_blocks(grid, s.motion()), fields,
                                         io::VtkOptions{io::VtkEncoding::appended_raw, {}});
           pvd += fmt::format("    <DataSet timestep=\"{:.6f}\" part=\"0\" file=\"snapshots/{}\"/>\n", row.t, name);
           ++snaps_done;

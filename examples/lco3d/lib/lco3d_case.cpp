@@ -8,6 +8,15 @@
 
 namespace hilde::examples {
 
+std::string turbulence_key(turbulence::HybridMode m) {
+  switch (m) {
+    case turbulence::HybridMode::rans: return "sa";
+    case turbulence::HybridMode::des97: return "des97";
+    case turbulence::HybridMode::ddes: return "ddes";
+  }
+  return "?";
+}
+
 Lco3dConfig read_lco3d_case(io::CaseFile& cf) {
   Lco3dConfig c;
   c.base = read_lco2d_case(cf, "lco3d_out");
@@ -23,6 +32,17 @@ Lco3dConfig read_lco3d_case(io::CaseFile& cf) {
                                 "default for DES; docs/grids.md) or slip walls [-]") == "slip_wall"
                    ? mesh::SpanBoundary::slip_wall
                    : mesh::SpanBoundary::periodic;
+  const std::string model =
+      cf.string_choice("turbulence.model", {"sa", "des97", "ddes"}, "sa",
+                       "turbulence model on flow.model = \"sa\": RANS with Spalart-Allmaras, or detached-eddy "
+                       "simulation with its length scale: DES97 min(d, C_DES Delta) (the paper's eq. 26) or DDES "
+                       "(Spalart et al. 2006, shielded boundary layers); docs/turbulence.md [-]");
+  c.turbulence = model == "des97" ? turbulence::HybridMode::des97
+                 : model == "ddes" ? turbulence::HybridMode::ddes
+                                   : turbulence::HybridMode::rans;
+  c.des.c_des = cf.real("turbulence.c_des", io::Range{.low = 0, .high = 10, .open_low = true}, 0.65,
+                        "DES constant C_DES of the length scale C_DES Delta, Delta the largest cell spacing (0.65: "
+                        "Shur et al. 1999, decaying isotropic turbulence) [-]");
   if (!cf.documentation_mode()) {
     const Index cells = e.nodes - 1;
     if (cells < 3 * Index(e.blocks))
@@ -77,9 +97,11 @@ std::string lco3d_key_table() {
   return io::key_table_markdown(doc.documented_keys());
 }
 
-std::string span_fingerprint(const mesh::Extrusion& e) {
-  return fmt::format(" span={:.17g} nk={} span_blocks={} span_boundary={}", e.span, e.nodes, e.blocks,
-                     e.boundary == mesh::SpanBoundary::periodic ? "periodic" : "slip_wall");
+std::string span_fingerprint(const Lco3dConfig& c) {
+  const auto& e = c.span;
+  return fmt::format(" span={:.17g} nk={} span_blocks={} span_boundary={} turbulence={}", e.span, e.nodes, e.blocks,
+                     e.boundary == mesh::SpanBoundary::periodic ? "periodic" : "slip_wall", turbulence_key(c.turbulence)) +
+         (c.turbulence != turbulence::HybridMode::rans ? fmt::format(" c_des={:.17g}", c.des.c_des) : std::string());
 }
 
 void add_lco3d_summary(io::Summary& s, const Lco3dConfig& cfg, const Lco2dResult& r) {
@@ -88,6 +110,8 @@ void add_lco3d_summary(io::Summary& s, const Lco3dConfig& cfg, const Lco2dResult
   s.set("nk", static_cast<long long>(cfg.span.nodes));
   s.set("span_blocks", static_cast<long long>(cfg.span.blocks));
   s.set("span_boundary", cfg.span.boundary == mesh::SpanBoundary::periodic ? "periodic" : "slip_wall");
+  s.set("turbulence", turbulence_key(cfg.turbulence));
+  s.set("c_des", cfg.des.c_des);
 }
 
 }  // namespace hilde::examples

@@ -20,18 +20,19 @@ Lco2dResult run_lco3d(const Lco3dConfig& cfg, const LcoHooks& hooks, const std::
   const detail::AirfoilProblem pb = detail::make_airfoil_problem(a, ah);
   const mesh::MultiBlockGrid<3> grid = mesh::extrude(pb.grid, cfg.span);
   if (hooks.message)
-    hooks.message(fmt::format("{} blocks ({} x {} x {}), {} cells ({} x {} x {}); span {:.4g} c, {}; {} + Central4 + SA, "
-                              "dual time dt = {}, {} coupling with the {} structure; M = {}, Re = {:.4g}; elastic axis "
-                              "at ({:.4f}, {:.4f})",
+    hooks.message(fmt::format("{} blocks ({} x {} x {}), {} cells ({} x {} x {}); span {:.4g} c, {}; {} + Central4, "
+                              "turbulence {}, dual time dt = {}, {} coupling with the {} structure; M = {}, Re = {:.4g}; "
+                              "elastic axis at ({:.4f}, {:.4f})",
                               grid.size(), a.blocks[0], a.blocks[1], cfg.span.blocks,
                               (pb.ni - 1) * (pb.nj - 1) * (cfg.span.nodes - 1), pb.ni - 1, pb.nj - 1, cfg.span.nodes - 1,
                               cfg.span.span,
                               cfg.span.boundary == mesh::SpanBoundary::periodic ? "periodic" : "slip-wall ends",
-                              airfoil_scheme_label(a.scheme), cfg.base.dt, cfg.base.full_coupling ? "full" : "loose",
+                              airfoil_scheme_label(a.scheme), turbulence_key(cfg.turbulence), cfg.base.dt, cfg.base.full_coupling ? "full" : "loose",
                               structure_kind_key(cfg.base.structure), a.mach, a.flow_reynolds, pb.x_ref, pb.y_ref));
-  return lco2d_detail::run_with<lco3d::RansSolver3dLDE>(cfg.base, hooks, restart, pb, grid, span_fingerprint(cfg.span),
+  const lco3d::Rans3d physics{detail::airfoil_rans(a).transport, turbulence::SpalartAllmarasHybrid(cfg.turbulence, cfg.des)};
+  return lco2d_detail::run_with<lco3d::RansSolver3dLDE>(cfg.base, hooks, restart, pb, grid, span_fingerprint(cfg),
                                                          gas::IdealGas<3, 1>(a.gamma), reconstruction::Weno5(a.weno_epsilon),
-                                                         flux::LowDiffusionECusp{}, detail::airfoil_rans(a));
+                                                         flux::LowDiffusionECusp{}, physics);
 }
 
 }  // namespace hilde::examples

@@ -125,6 +125,10 @@ class MultiBlockSolver {
   /// circulation (the default): the plain free stream. The caller updates it as the lift converges.
   void set_far_field_vortex(const boundary::PointVortex& v) { m_kernels.far_field.vortex = v; }
   [[nodiscard]] const boundary::PointVortex& far_field_vortex() const { return m_kernels.far_field.vortex; }
+  /// Models with a DES length scale: the RANS/LES switch of the last residual, per local block and
+  /// interior cell in cell order (LES 1 or RANS 0, then f_d; ViscousData::des_switch).
+  [[nodiscard]] const std::vector<std::vector<Real>>& des_switch() const
+    requires(P::turbulent && turbulence::HasDesLength<typename P::model_type>) { return m_viscous.des_switch; }
   /// State of cell i of block b (global id; this rank must own it).
   [[nodiscard]] Conserved cell(int b, const CellIndex& i) const { return Eigen::Map<const Conserved>(m_u[local(b)].cell(i)); }
   /// Cells of the global grid.
@@ -141,14 +145,7 @@ class MultiBlockSolver {
   /// std::invalid_argument when the blocks, cells or variables do not match the local blocks.
   /// Used for manufactured solutions (tests/convergence/test_mms_steady.cpp).
   void set_source(State s) {
-    if (!s.empty()) {
-      require(s.size() == m_u.size(), "MultiBlockSolver::set_source: " + std::to_string(s.size()) +
-                                          " fields for " + std::to_string(m_u.size()) + " local blocks");
-      for (std::size_t l = 0; l < s.size(); ++l)
-        require(s[l].cells() == m_u[l].cells() && s[l].n_vars() == n_vars,
-                "MultiBlockSolver::set_source: the field of local block " + std::to_string(l) +
-                    " does not match its cells or has not n_vars variables per cell");
-    }
+    check_source_layout(s, m_u, n_vars);
     m_source = std::move(s);
   }
   /// The source set by set_source (empty: none).

@@ -7,8 +7,10 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <sstream>
+#include <string>
 #include <vector>
 
+#include "hilde/core/assert.hpp"
 #include "hilde/core/types.hpp"
 #include "hilde/solver/block_set.hpp"
 #include "hilde/solver/errors.hpp"
@@ -78,6 +80,20 @@ void check_physical(const BlockSet<D, C>& bs, const std::vector<field::BlockFiel
     idx.insert(idx.end(), where.begin(), where.end());
     throw NonPhysicalState(os.str(), idx, static_cast<Real>(iteration + 1), static_cast<Real>(iteration), rho, p);
   }
+}
+
+/// Throws std::invalid_argument unless `source` is empty or one field per local block of `u`,
+/// with its cells and n_vars variables per cell (MultiBlockSolver::set_source).
+template <int D>
+void check_source_layout(const std::vector<field::BlockField<D>>& source, const std::vector<field::BlockField<D>>& u,
+                         int n_vars) {
+  if (source.empty()) return;
+  require(source.size() == u.size(), "MultiBlockSolver::set_source: " + std::to_string(source.size()) +
+                                         " fields for " + std::to_string(u.size()) + " local blocks");
+  for (std::size_t l = 0; l < source.size(); ++l)
+    require(source[l].cells() == u[l].cells() && source[l].n_vars() == n_vars,
+            "MultiBlockSolver::set_source: the field of local block " + std::to_string(l) +
+                " does not match its cells or has not n_vars variables per cell");
 }
 
 }  // namespace hilde::solver

@@ -99,6 +99,12 @@ void add_turbulence_sources(const mesh::CurvilinearGeometry<D>& geo, const field
     cs.grad_rho = grad.col(D);
     const Scalars src = model.source(cs, tr.reynolds());
     const Scalars jac = model.source_jacobian(cs, tr.reynolds());
+    if constexpr (turbulence::HasDesLength<typename P::model_type>) {
+      const turbulence::DesLength L = model.length(cs, tr.reynolds());
+      Real* sw = vd.des_switch[ls].data() + 2 * (n - 1);
+      sw[0] = L.les_mode() ? 1.0 : 0.0;
+      sw[1] = L.f_d;
+    }
     Real* kc = k.cell(c);
     for (int j = 0; j < S; ++j) kc[D + 2 + j] += src[j];
     vd.source_jacobian[ls].cell(c)[0] = jac[0];

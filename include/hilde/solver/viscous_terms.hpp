@@ -16,6 +16,7 @@
 #include "hilde/solver/line_gauss_seidel.hpp"
 #include "hilde/solver/physics.hpp"
 #include "hilde/turbulence/concepts.hpp"
+#include "hilde/turbulence/des.hpp"
 #include "hilde/viscous/viscous_metrics.hpp"
 #include "hilde/viscous/viscous_residual.hpp"
 
@@ -51,6 +52,10 @@ struct ViscousData<D, Gas, P, true> {
   /// Largest cell spacing Delta per interior cell, in cell order: only for models that read it
   /// (turbulence::needs_cell_size, DES); empty otherwise.
   std::vector<std::vector<Real>> cell_size;
+  /// The RANS/LES switch of the last residual, for models with a DES length scale
+  /// (turbulence::HasDesLength; empty otherwise): per interior cell in cell order two values,
+  /// 1 where the length scale is below the wall distance (LES) else 0, and DDES's f_d.
+  std::vector<std::vector<Real>> des_switch;
 };
 
 /// Cell centres with ghosts: the centroids inside, the neighbours' across interfaces (the same
@@ -141,6 +146,8 @@ ViscousData<D, Gas, P> build_viscous(BlockSet<D, C>& bs, const Gas& gas, const P
         });
         vd.cell_size.push_back(std::move(delta));
       }
+      if constexpr (turbulence::HasDesLength<typename P::model_type>)
+        vd.des_switch.emplace_back(2 * std::size_t(BlockSet<D, C>::total(geo.cells())), 0.0);
     }
   }
   return vd;

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <algorithm>
+#include <concepts>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -136,5 +137,87 @@ using Ddes = SpalartAllmarasDes<DesVariant::ddes>;
 
 static_assert(TurbulenceModel<Des97>);
 static_assert(TurbulenceModel<Ddes>);
+
+/// The length scale of SpalartAllmarasHybrid, chosen at run time.
+enum class HybridMode { rans, des97, ddes };
+
+/// SA, DES97 or DDES chosen at run time: one solver configuration for the three (lco3d's
+/// turbulence.model), where the compile-time policies would need one each. rans is SA bit for bit
+/// (d_tilde = d), des97 and ddes are Des97 and Ddes bit for bit; the solver fills the cell size and
+/// the velocity gradient in every mode (their cost: a few operations per cell).
+class SpalartAllmarasHybrid {
+ public:
+  static constexpr int n_scalars = 1;
+  static constexpr bool needs_velocity_gradient = true;
+  static constexpr bool needs_cell_size = true;
+  using Scalars = SpalartAllmaras::Scalars;
+
+  explicit SpalartAllmarasHybrid(HybridMode mode = HybridMode::rans, DesConstants des = {},
+                                 SpalartAllmaras sa = SpalartAllmaras{})
+      : m_mode(mode), m_des97(des, sa), m_ddes(des, sa), m_sa(sa) {}
+
+  [[nodiscard]] HybridMode mode() const { return m_mode; }
+  [[nodiscard]] const SpalartAllmaras& rans() const { return m_sa; }
+  [[nodiscard]] const DesConstants& constants() const { return m_des97.constants(); }
+
+  /// The length scale of a cell and its parts (rans: d_tilde = d, f_d = 0, les = C_DES Delta).
+  template <int D>
+  [[nodiscard]] DesLength length(const CellState<D, 1>& cell, Real reynolds) const {
+    if (m_mode == HybridMode::des97) return m_des97.length(cell, reynolds);
+    if (m_mode == HybridMode::ddes) return m_ddes.length(cell, reynolds);
+    DesLength L;
+    L.d = L.d_tilde = cell.wall_distance;
+    L.les = constants().c_des * cell.cell_size;
+    L.f_d = 0;
+    return L;
+  }
+
+  [[nodiscard]] Real eddy_viscosity(Real rho, const Scalars& phi, Real nu) const { return m_sa.eddy_viscosity(rho, phi, nu); }
+  [[nodiscard]] Scalars diffusion_coefficients(Real rho, const Scalars& phi, Real nu) const {
+    return m_sa.diffusion_coefficients(rho, phi, nu);
+  }
+  template <int D>
+  [[nodiscard]] Scalars source(const CellState<D, 1>& cell, Real reynolds) const {
+    return m_mode == HybridMode::des97 ? m_des97.source(cell, reynolds)
+           : m_mode == HybridMode::ddes ? m_ddes.source(cell, reynolds)
+                                        : m_sa.source(cell, reynolds);
+  }
+  template <int D>
+  [[nodiscard]] Scalars source_jacobian(const CellState<D, 1>& cell, Real reynolds) const {
+    return m_mode == HybridMode::des97 ? m_des97.source_jacobian(cell, reynolds)
+           : m_mode == HybridMode::ddes ? m_ddes.source_jacobian(cell, reynolds)
+                                        : m_sa.source_jacobian(cell, reynolds);
+  }
+  template <int D>
+  [[nodiscard]] SpalartAllmarasSource source_terms(const CellState<D, 1>& cell, Real reynolds) const {
+    return m_mode == HybridMode::des97 ? m_des97.source_terms(cell, reynolds)
+           : m_mode == HybridMode::ddes ? m_ddes.source_terms(cell, reynolds)
+                                        : m_sa.source_terms(cell, reynolds);
+  }
+  [[nodiscard]] Scalars wall_values() const { return m_sa.wall_values(); }
+  [[nodiscard]] Scalars far_field_values() const { return m_sa.far_field_values(); }
+  [[nodiscard]] Real far_field_value(Real nu_inf = 1.0) const { return m_sa.far_field_value(nu_inf); }
+  [[nodiscard]] Real turbulent_prandtl() const { return m_sa.turbulent_prandtl(); }
+  /// rans: d; des97, ddes: DES97's min(d, C_DES Delta) (DDES needs the cell: length()).
+  [[nodiscard]] Real length_scale(Real wall_distance, Real cell_size) const {
+    return m_mode == HybridMode::rans ? wall_distance : m_des97.length_scale(wall_distance, cell_size);
+  }
+
+ private:
+  HybridMode m_mode;
+  Des97 m_des97;
+  Ddes m_ddes;
+  SpalartAllmaras m_sa;
+};
+
+static_assert(TurbulenceModel<SpalartAllmarasHybrid>);
+
+/// Whether a model has a DES length scale (`length(cell, Re)` -> DesLength): the solver then keeps
+/// the RANS/LES switch of every cell for output (solver/viscous_terms.hpp, ViscousData::des_switch).
+template <class T>
+concept HasDesLength = requires(const T& m, const CellState<2, 1>& c2, const CellState<3, 1>& c3, Real re) {
+  { m.length(c2, re) } -> std::same_as<DesLength>;
+  { m.length(c3, re) } -> std::same_as<DesLength>;
+};
 
 }  // namespace hilde::turbulence

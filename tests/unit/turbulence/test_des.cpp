@@ -101,3 +101,43 @@ TEST_CASE("DDES: shielded in the log layer, DES97 outside the boundary layer", "
   // bad constants are refused
   CHECK_THROWS(turbulence::Des97(turbulence::DesConstants{.c_des = 0}));
 }
+
+TEST_CASE("SpalartAllmarasHybrid: SA, DES97 and DDES chosen at run time, each bit for bit", "[turbulence][des]") {
+  using turbulence::HybridMode;
+  const turbulence::SpalartAllmaras sa;
+  const turbulence::Des97 des;
+  const turbulence::Ddes ddes;
+  const turbulence::SpalartAllmarasHybrid h_rans, h_des(HybridMode::des97), h_ddes(HybridMode::ddes);
+  STATIC_REQUIRE(turbulence::TurbulenceModel<turbulence::SpalartAllmarasHybrid>);
+  STATIC_REQUIRE(turbulence::HasDesLength<turbulence::SpalartAllmarasHybrid>);
+  STATIC_REQUIRE(turbulence::HasDesLength<turbulence::Ddes>);
+  STATIC_REQUIRE_FALSE(turbulence::HasDesLength<turbulence::SpalartAllmaras>);
+  const Real re = 5e6;
+  int cells = 0;
+  for (Real y : {1e-4, 1e-3, 3e-3, 1e-2, 0.1})
+    for (Real delta : {1e-3, 4e-3, 0.05}) {
+      auto c = log_layer_cell(y, delta, re);
+      for (Real scale : {1.0, 0.01}) {  // a log layer, and one with little eddy viscosity (DDES f_d -> 1)
+        c.phi[0] *= scale;
+        ++cells;
+        CHECK(h_rans.source(c, re)[0] == sa.source(c, re)[0]);
+        CHECK(h_rans.source_jacobian(c, re)[0] == sa.source_jacobian(c, re)[0]);
+        CHECK(h_des.source(c, re)[0] == des.source(c, re)[0]);
+        CHECK(h_des.source_jacobian(c, re)[0] == des.source_jacobian(c, re)[0]);
+        CHECK(h_ddes.source(c, re)[0] == ddes.source(c, re)[0]);
+        CHECK(h_ddes.source_jacobian(c, re)[0] == ddes.source_jacobian(c, re)[0]);
+        CHECK(h_ddes.length(c, re).d_tilde == ddes.length(c, re).d_tilde);
+        CHECK(h_des.length(c, re).d_tilde == des.length(c, re).d_tilde);
+        // the RANS mode never switches, and reports its C_DES Delta
+        CHECK(h_rans.length(c, re).d_tilde == y);
+        CHECK_FALSE(h_rans.length(c, re).les_mode());
+        CHECK(h_rans.length(c, re).les == 0.65 * delta);
+        CHECK(h_rans.length_scale(y, delta) == y);
+        CHECK(h_des.length_scale(y, delta) == std::min(y, 0.65 * delta));
+      }
+    }
+  CHECK(cells == 30);
+  CHECK(h_rans.eddy_viscosity(1.0, turbulence::SpalartAllmaras::Scalars(40.0), 1.0) ==
+        sa.eddy_viscosity(1.0, turbulence::SpalartAllmaras::Scalars(40.0), 1.0));
+  CHECK(h_ddes.mode() == HybridMode::ddes);
+}
