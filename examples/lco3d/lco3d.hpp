@@ -18,6 +18,8 @@ struct Lco3dConfig {
   mesh::Extrusion span;  ///< grid.span, grid.nk, grid.span_blocks, grid.span_boundary
   turbulence::HybridMode turbulence = turbulence::HybridMode::rans;  ///< turbulence.model: sa, des97, ddes
   turbulence::DesConstants des;                                     ///< turbulence.c_des
+  std::string from_2d;        ///< startup.from_2d: an lco2d checkpoint of the same section case ("" none)
+  Real span_perturbation = 1e-3;  ///< startup.span_perturbation: w / U_inf of the extruded start
 };
 
 /// "sa", "des97", "ddes".

@@ -137,6 +137,58 @@ TEST_CASE("lco3d: N steps + restart + N steps == 2N steps, bit for bit; foreign 
                     Catch::Contains("not an lco3d checkpoint"));
 }
 
+TEST_CASE("lco3d: a start from an lco2d checkpoint extruded over the span continues its motion",
+          "[regression][lco3d][3d]") {
+  // lco2d to t = 0.2, then on to 0.4 in 2D and, from the same checkpoint, in 3D
+  auto c2 = ex::load_lco2d_case(write_case("tiny2d_from.toml", tiny_text(0.2, "", 50)));
+  c2.directory = (scratch() / "from2d").string();
+  REQUIRE(ex::run_lco2d(c2).steps == 4);
+  const auto ck2 = (scratch() / "from2d" / "checkpoint.bin").string();
+  auto c2b = ex::load_lco2d_case(write_case("tiny2d_from_b.toml", tiny_text(0.4, "", 50)));
+  c2b.directory = (scratch() / "from2d").string();
+  REQUIRE(ex::run_lco2d(c2b, {}, ck2).steps == 8);
+  const auto a = rows_of(scratch() / "from2d" / "history.csv");
+  auto run3 = [&](const std::string& out, Real amplitude) {
+    auto c3 = tiny3d(out, 0.4, "nk = 5\nspan = 0.5\nspan_blocks = 1\n", 50);
+    c3.from_2d = ck2;
+    c3.span_perturbation = amplitude;
+    const auto r = ex::run_lco3d(c3, {}, "");
+    REQUIRE(r.steps == 8);
+    return rows_of(scratch() / out / "history.csv");
+  };
+  // the checkpoint was overwritten by the 2D continuation: write the t = 0.2 one again
+  REQUIRE(ex::run_lco2d(c2).steps == 4);
+  const auto b = run3("from2d_3d", 0.0), p = run3("from2d_3d_w", 1e-3);
+  REQUIRE(a.size() == 8);
+  REQUIRE(b.size() == 8);
+  Real dh = 0, da = 0, dcl = 0, dp = 0;
+  for (std::size_t k = 0; k < 8; ++k) {
+    if (k < 4) {  // the history of the 2D run goes on unchanged
+      CHECK(b[k].h == a[k].h);
+      CHECK(b[k].cl == a[k].cl);
+    }
+    dh = std::max(dh, std::abs(a[k].h - b[k].h));
+    da = std::max(da, std::abs(a[k].alpha - b[k].alpha));
+    dcl = std::max(dcl, std::abs(a[k].cl - b[k].cl));
+    dp = std::max(dp, std::abs(p[k].cl - b[k].cl));
+  }
+  INFO("3D from the 2D checkpoint against 2D: h " << dh << ", alpha " << da << " deg, cl " << dcl
+                                                  << "; with w = 1e-3 U sin(2 pi z / span): cl moves by " << dp);
+  // measured 2026-12-22: h 2.1e-14, alpha 1e-11 deg, c_l 1.6e-9 (the steps after the start differ only
+  // by the 3D inner iterations); the w mode moves c_l by 5.7e-9 over the 4 steps
+  CHECK(dh < 1e-12);
+  CHECK(da < 1e-9);
+  CHECK(dcl < 1e-7);
+  CHECK(dp > 0);      // the spanwise velocity is there
+  CHECK(dp < 1e-6);   // and small: a zero-mean spanwise mode
+  // a checkpoint of another section case is refused
+  auto other = ex::load_lco3d_case(
+      write_case("tiny3d_from2d_other.toml", "[flow]\nmach = 0.7\n" + tiny_text(0.4, "nk = 5\nspan = 0.5\nspan_blocks = 1\n", 50)));
+  other.base.directory = (scratch() / "from2d_other").string();
+  other.from_2d = ck2;
+  CHECK_THROWS_WITH(ex::run_lco3d(other, {}, ""), Catch::Contains("written for another section case"));
+}
+
 TEST_CASE("lco3d: DDES runs the coupled loop and restarts exactly; SA and DDES checkpoints refuse each other",
           "[regression][lco3d][3d][des]") {
   const std::string ddes = "nk = 5\nspan = 0.5\nspan_blocks = 1\n[turbulence]\nmodel = \"ddes\"\n";

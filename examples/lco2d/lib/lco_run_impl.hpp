@@ -116,13 +116,47 @@ void steady_start(Solver& s, const mesh::RigidMotion<Solver::dim>& still, const 
                   r.steady_iterations, r.steady_drop, r.steady_seconds, r.steady_cl, r.steady_cm));
 }
 
+/// lco3d's start from an lco2d checkpoint of the same section case: its time levels extruded over
+/// the span (the 2D block b fills the 3D blocks b * span_blocks + m), plus a spanwise velocity
+/// w = amplitude U_inf sin(2 pi z / span) at constant pressure; the structure, the phase and the
+/// history go on from the checkpoint.
+struct SectionStart {
+  std::string checkpoint;  ///< empty: none
+  Real amplitude = 0;
+  Real span = 1;
+  int span_blocks = 1;
+};
+
+/// The 2D fields f2 (conserved, 2 + 2 + S per cell) extruded into fields shaped as f3 (3 + 2 + S).
+template <int S, class Geometry>
+void extrude_fields(const std::vector<solver::BlockField<2>>& f2, std::vector<solver::BlockField<3>>& f3,
+                    const std::vector<Geometry>& geometry, const SectionStart& st, Real u_inf) {
+  constexpr Real two_pi = 2 * 3.14159265358979323846;
+  for (std::size_t b = 0; b < f3.size(); ++b) {
+    const auto& src = f2[b / std::size_t(st.span_blocks)];
+    auto& dst = f3[b];
+    solver::for_each_cell<3>(dst.cells(), [&](const std::array<Index, 3>& i) {
+      const Real* q = src.cell({i[0], i[1]});
+      Real* o = dst.cell(i);
+      const Real w = st.amplitude * u_inf * std::sin(two_pi * geometry[b].centroid(i)[2] / st.span);
+      o[0] = q[0];
+      o[1] = q[1];
+      o[2] = q[2];
+      o[3] = q[0] * w;
+      o[4] = q[3] + 0.5 * q[0] * w * w;  // the same pressure
+      for (int k = 0; k < S; ++k) o[5 + k] = q[4 + k];
+    });
+  }
+}
+
 /// The coupled run of lco2d (D = 2: grid = pb.grid) and lco3d (D = 3: grid the section pb.grid
-/// extruded; `fingerprint_extra` names the extrusion in the checkpoint's fingerprint).
+/// extruded; `fingerprint_extra` names the extrusion in the checkpoint's fingerprint; `section`
+/// an optional start from an lco2d checkpoint).
 template <class Solver>
 Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::string& restart,
                      const detail::AirfoilProblem& pb, const mesh::MultiBlockGrid<Solver::dim>& grid,
                      const std::string& fingerprint_extra, typename Solver::gas_type gas, auto recon, auto flux,
-                     auto physics) {
+                     auto physics, const SectionStart& section = {}) {
   constexpr int D = Solver::dim;
   using clock = std::chrono::steady_clock;
   using structure::PitchPlunge2Dof;
@@ -220,6 +254,41 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
     resume(ck);
     update_vortex();
     say(fmt::format("restarted from {} at step {}, t = {:.4f}", restart, s.physical_steps(), s.physical_time()));
+  } else if (!section.checkpoint.empty()) {
+    if constexpr (D == 3) {
+      io::BinaryReader in(section.checkpoint);
+      io::expect_magic(in, ck_magic<2>, "magic", "startup.from_2d: not an lco2d checkpoint (wrong magic)");
+      Index cells2 = 0;
+      for (const auto& g : pb.grid.blocks) cells2 += g.total_cells();
+      const std::string f = in.get_string("fingerprint"), fp2 = fingerprint(cfg, cells2);
+      if (f != fp2) in.fail("startup.from_2d: written for another section case:\n  checkpoint: " + f + "\n  this case:  " + fp2);
+      phase = in.get<int>("phase");
+      std::vector<solver::BlockField<2>> shape;
+      for (const auto& g : pb.grid.blocks) shape.emplace_back(g.cells(), Solver::ghosts, Solver::n_vars - 1);
+      std::vector<solver::BlockField<2>> u2, qn2, qnm12;
+      io::get_fields(in, u2, shape, "state");
+      io::get_fields(in, qn2, shape, "level n");
+      io::get_fields(in, qnm12, shape, "level n-1");
+      auto levels = s.time_levels();
+      levels.time = in.get<decltype(levels.time)>("time");
+      levels.steps = in.get<decltype(levels.steps)>("steps");
+      levels.iterations = in.get<decltype(levels.iterations)>("iterations");
+      constexpr int S = Solver::n_vars - 5;
+      const Real u_inf = pb.free_stream.u.norm();
+      extrude_fields<S>(u2, levels.u, s.block_set().geometry(), section, u_inf);
+      levels.qn = qn2.empty() ? decltype(levels.qn){} : levels.u;
+      levels.qnm1 = qnm12.empty() ? decltype(levels.qnm1){} : levels.u;
+      if (!qn2.empty()) extrude_fields<S>(qn2, levels.qn, s.block_set().geometry(), section, u_inf);
+      if (!qnm12.empty()) extrude_fields<S>(qnm12, levels.qnm1, s.block_set().geometry(), section, u_inf);
+      s.restore(std::move(levels));
+      const auto ck = io::get_structure(in);
+      rows = io::get_records<LcoHistoryRow>(in, "history");
+      io::expect_magic(in, ck_magic<2>, "end marker", "no end marker: the file is damaged");
+      resume(ck);
+      say(fmt::format("started from the lco2d checkpoint {} at step {}, t = {:.4f}, extruded over the span with w = "
+                      "{:g} U sin(2 pi z / {:g})",
+                      section.checkpoint, s.physical_steps(), s.physical_time(), section.amplitude, section.span));
+    }
   } else {
     start_phase();
   }
@@ -243,7 +312,7 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
   // the steady start at the initial pose with the grid at rest (the pose's rates taken out), then
   // the physical time starts from the converged field; a checkpoint at step 0 keeps it (a restart
   // does not repeat it)
-  if (restart.empty() && cfg.steady_start) {
+  if (restart.empty() && section.checkpoint.empty() && cfg.steady_start) {
     structure::Pose still = phase == 1 ? elastic.pose() : phase == 0 ? forced.pose() : rigid.pose();
     still.h_dot = 0;
     still.alpha_dot = 0;

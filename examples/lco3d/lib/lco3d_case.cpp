@@ -43,6 +43,16 @@ Lco3dConfig read_lco3d_case(io::CaseFile& cf) {
   c.des.c_des = cf.real("turbulence.c_des", io::Range{.low = 0, .high = 10, .open_low = true}, 0.65,
                         "DES constant C_DES of the length scale C_DES Delta, Delta the largest cell spacing (0.65: "
                         "Shur et al. 1999, decaying isotropic turbulence) [-]");
+  const bool has_from_2d = cf.present("startup.from_2d");
+  const auto from_2d = cf.path("startup.from_2d", "",
+                               "start from this lco2d checkpoint of the same section case (the lco2d keys of this "
+                               "file; checked by its fingerprint): its flow extruded over the span, its structure, "
+                               "time and history go on; instead of startup.field (--restart, a 3D checkpoint, comes "
+                               "first) [file]");
+  if (has_from_2d) c.from_2d = from_2d.string();
+  c.span_perturbation = cf.real("startup.span_perturbation", io::Range::closed(0, 0.1), 1e-3,
+                                "startup.from_2d: the spanwise velocity w = this U_inf sin(2 pi z / span) added to the "
+                                "extruded flow at constant pressure, to start 3D structures [-]");
   if (!cf.documentation_mode()) {
     const Index cells = e.nodes - 1;
     if (cells < 3 * Index(e.blocks))
@@ -112,6 +122,7 @@ void add_lco3d_summary(io::Summary& s, const Lco3dConfig& cfg, const Lco2dResult
   s.set("span_boundary", cfg.span.boundary == mesh::SpanBoundary::periodic ? "periodic" : "slip_wall");
   s.set("turbulence", turbulence_key(cfg.turbulence));
   s.set("c_des", cfg.des.c_des);
+  s.set("from_2d", cfg.from_2d);
 }
 
 }  // namespace hilde::examples

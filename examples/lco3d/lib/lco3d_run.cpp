@@ -32,7 +32,9 @@ Lco2dResult run_lco3d(const Lco3dConfig& cfg, const LcoHooks& hooks, const std::
   const lco3d::Rans3d physics{detail::airfoil_rans(a).transport, turbulence::SpalartAllmarasHybrid(cfg.turbulence, cfg.des)};
   return lco2d_detail::run_with<lco3d::RansSolver3dLDE>(cfg.base, hooks, restart, pb, grid, span_fingerprint(cfg),
                                                          gas::IdealGas<3, 1>(a.gamma), reconstruction::Weno5(a.weno_epsilon),
-                                                         flux::LowDiffusionECusp{}, physics);
+                                                         flux::LowDiffusionECusp{}, physics,
+                                                         lco2d_detail::SectionStart{cfg.from_2d, cfg.span_perturbation,
+                                                                                    cfg.span.span, cfg.span.blocks});
 }
 
 }  // namespace hilde::examples

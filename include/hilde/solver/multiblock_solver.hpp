@@ -128,7 +128,7 @@ class MultiBlockSolver {
   /// Models with a DES length scale: the RANS/LES switch of the last residual, per local block and
   /// interior cell in cell order (LES 1 or RANS 0, then f_d; ViscousData::des_switch).
   [[nodiscard]] const std::vector<std::vector<Real>>& des_switch() const
-    requires(P::turbulent && turbulence::HasDesLength<typename P::model_type>) { return m_viscous.des_switch; }
+    requires has_des_switch<P> { return m_viscous.des_switch; }
   /// State of cell i of block b (global id; this rank must own it).
   [[nodiscard]] Conserved cell(int b, const CellIndex& i) const { return Eigen::Map<const Conserved>(m_u[local(b)].cell(i)); }
   /// Cells of the global grid.

@@ -58,6 +58,16 @@ struct ViscousData<D, Gas, P, true> {
   std::vector<std::vector<Real>> des_switch;
 };
 
+/// Whether the physics P keeps the RANS/LES switch of its cells: a turbulence model with a DES
+/// length scale (turbulence::HasDesLength).
+template <class P>
+inline constexpr bool has_des_switch = [] {
+  if constexpr (P::turbulent)
+    return turbulence::HasDesLength<typename P::model_type>;
+  else
+    return false;
+}();
+
 /// Cell centres with ghosts: the centroids inside, the neighbours' across interfaces (the same
 /// halo exchange as the state, corners included, shifted across translated periodic sides), the mirror images in the boundary face's line
 /// (plane) across physical sides; then the high-order viscous metrics from them, the operators,
