@@ -35,9 +35,10 @@ endfunction()
 
 hilde_add_driver_lib(shock_tube)
 hilde_add_driver_lib(isentropic_vortex)
-hilde_add_driver_lib(steady_airfoil)
+hilde_add_driver_lib(airfoil)  # the airfoil set-up and the viscous solver configurations (steady_airfoil, lco2d, lco3d)
+hilde_add_driver_lib(steady_airfoil airfoil)  # plus the Euler configurations and the steady facade
 hilde_add_driver_lib(flat_plate)
-hilde_add_driver_lib(lco2d steady_airfoil)  # lco2d's solver and airfoil set-up are steady_airfoil's
+hilde_add_driver_lib(lco2d airfoil)  # lco2d's solvers and airfoil set-up, not steady_airfoil's Euler ones
 hilde_add_driver_lib(lco3d lco2d)  # the 3D solver; lco2d's loop and case keys, steady_airfoil's section
 
 add_library(hilde_examples_lib INTERFACE)

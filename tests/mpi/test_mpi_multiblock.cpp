@@ -3,8 +3,9 @@
 // rank, the residual history is that run's to round-off and bitwise that of the 4 x 2 split in one
 // process, forces and surface data agree, and 1 or 2 OpenMP threads change nothing. Also the
 // distributed halo exchange against the serial one, and a non-physical state failing alike on
-// every rank. Every check is a CHECK, never a REQUIRE: a rank leaving a test case early would
-// leave the others waiting in a collective.
+// every rank; in 3D, the exchange of coordinates across a translated periodic span. Every check
+// is a CHECK, never a REQUIRE: a rank leaving a test case early would leave the others waiting in
+// a collective.
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 
@@ -16,6 +17,8 @@
 #include <vector>
 
 #include "hilde/flux/low_diffusion_ecusp.hpp"
+#include "hilde/mesh/extrude.hpp"
+#include "hilde/mesh/metrics.hpp"
 #include "hilde/parallel/block_partition.hpp"
 #include "hilde/parallel/communicator.hpp"
 #include "hilde/parallel/mpi_communicator.hpp"
@@ -60,7 +63,8 @@ Real max_state_difference(const A& dist, const B& one) {
   return diff;
 }
 
-bool same_bits(const solver::BlockField<2>& a, const solver::BlockField<2>& b) {
+template <int D>
+bool same_bits(const solver::BlockField<D>& a, const solver::BlockField<D>& b) {
   return a.size() == b.size() && std::memcmp(a.raw(), b.raw(), a.size() * sizeof(Real)) == 0;
 }
 }  // namespace
@@ -103,6 +107,59 @@ TEST_CASE("distributed halo exchange fills the ghosts of the serial one bitwise"
   }
   for (int l = 0; l < part.local_blocks(); ++l)
     CHECK(same_bits(local[std::size_t(l)], global[std::size_t(part.global_id(l))]));
+}
+
+TEST_CASE("3D: the distributed exchange of coordinates across a periodic span fills the serial one's ghosts",
+          "[mpi][halo][3d]") {
+  // the ellipse O-grid in 2 x 2 blocks extruded over 6 span cells in 2 blocks (periodic ends, offset
+  // +-0.6 along z): 8 blocks; the fields hold each cell's centroid (coordinates, shifted across the
+  // periodic ends) and, separately, arbitrary values (the state: not shifted)
+  Mpi comm;
+  mesh::Extrusion e;
+  e.span = 0.6;
+  e.nodes = 7;
+  e.blocks = 2;
+  const auto mb = mesh::extrude(testing::ellipse_blocks(24, 12, {2, 2}), e);
+  std::vector<solver::BlockField<3>> coords, values;
+  for (int b = 0; b < mb.size(); ++b) {
+    const mesh::CurvilinearGeometry<3> geo(mb.blocks[std::size_t(b)]);
+    solver::BlockField<3> c(geo.cells(), 3, 3), v(geo.cells(), 3, 3);
+    solver::for_each_cell<3>(geo.cells(), [&](const std::array<Index, 3>& i) {
+      for (int d = 0; d < 3; ++d) c.cell(i)[d] = geo.centroid(i)[d];
+    });
+    for (std::size_t m = 0; m < v.size(); ++m) v.raw()[m] = 1000.0 * b + 1e-3 * static_cast<Real>(m) + 1e-9;
+    coords.push_back(c);
+    values.push_back(v);
+  }
+  std::vector<Index> cells;
+  for (const auto& g : mb.blocks) cells.push_back(g.total_cells());
+  const parallel::BlockPartition part(parallel::partition_blocks(cells, comm.size()), comm.rank(), comm.size()),
+      whole(parallel::partition_blocks(cells, 1), 0, 1);
+  solver::HaloExchange<3, Mpi> halo(mb, part);
+  solver::HaloExchange<3, Serial> serial(mb, whole);
+  Serial one;
+  for (const bool translate : {true, false}) {
+    auto global = translate ? coords : values;
+    std::vector<solver::BlockField<3>> local;
+    for (int l = 0; l < part.local_blocks(); ++l) local.push_back(global[std::size_t(part.global_id(l))]);
+    serial(global, one, false, translate);
+    halo(local, comm, false, translate);
+    for (int l = 0; l < part.local_blocks(); ++l)
+      CHECK(same_bits(local[std::size_t(l)], global[std::size_t(part.global_id(l))]));
+    // corners read the neighbours' transverse ghosts: equal once those are final (3 calls in 3D)
+    for (int call = 0; call < 3; ++call) {
+      serial(global, one, true, translate);
+      halo(local, comm, true, translate);
+    }
+    for (int l = 0; l < part.local_blocks(); ++l)
+      CHECK(same_bits(local[std::size_t(l)], global[std::size_t(part.global_id(l))]));
+  }
+  // the low span ghosts of a first span block are the periodic images: z below 0
+  if (part.owns(0)) {
+    auto global = coords;
+    serial(global, one, false, true);
+    CHECK(global[0].cell({0, 0, -1})[2] < 0);
+  }
 }
 
 TEST_CASE("4 x 2 blocks on any number of ranks reproduce the single-block run", "[mpi][multiblock]") {

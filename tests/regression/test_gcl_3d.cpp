@@ -12,6 +12,7 @@
 #include "hilde/reconstruction/weno5.hpp"
 #include "hilde/solver/multiblock_solver.hpp"
 #include "hilde/viscous/central4.hpp"
+#include "support/uniform_flow_drift.hpp"
 
 using namespace hilde;
 
@@ -81,27 +82,7 @@ mesh::RigidMotion<3> motion(Real t) {
 /// Largest |Q - Q_inf| after `steps` BDF2 dual-time steps of the motion.
 template <class Solver, class... Phys>
 Real uniform_flow_drift(int steps, Phys... phys) {
-  const auto w = free_stream();
-  Solver s(twisted_ring(), w, {}, {}, {}, {}, {}, {}, phys...);
-  solver::ImplicitOptions io;
-  io.cfl = 50;
-  io.cfl_ramp = 0;
-  solver::DualTimeOptions dto;
-  dto.dt = 0.05;
-  dto.max_inner = 6;
-  dto.min_inner = 6;
-  s.start_physical_time();
-  const auto q_inf = s.gas().to_conserved(w);
-  Real drift = 0;
-  for (int n = 0; n < steps; ++n) {
-    s.set_motion(motion((n + 1) * dto.dt));
-    s.dual_time_step(dto, io);
-    for (int b = 0; b < s.blocks(); ++b)
-      solver::for_each_cell<3>(s.geometry(b).cells(), [&](const std::array<Index, 3>& i) {
-        drift = std::max(drift, (s.cell(b, i) - q_inf).cwiseAbs().maxCoeff());
-      });
-  }
-  return drift;
+  return testing::uniform_flow_drift<Solver>(twisted_ring(), free_stream(), motion, steps, phys...);
 }
 }  // namespace
 

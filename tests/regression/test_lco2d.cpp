@@ -25,30 +25,19 @@
 #include "hilde/io/case_error.hpp"
 #include "lco2d/lco2d.hpp"
 #include "support/airfoils.hpp"
+#include "support/driver_files.hpp"
 
 using namespace hilde;
 namespace ex = hilde::examples;
 
 namespace {
 
-std::filesystem::path scratch() {
-  const auto d = std::filesystem::temp_directory_path() / "hilde_lco2d_tests";
-  std::filesystem::create_directories(d);
-  return d;
-}
+std::filesystem::path scratch() { return test_support::scratch_folder("hilde_lco2d_tests"); }
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  REQUIRE(f.good());
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using test_support::slurp;
 
 std::string write_case(const std::string& name, const std::string& text) {
-  const auto p = scratch() / name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p.string();
+  return test_support::write_text(scratch(), name, text);
 }
 
 /// Case E's structure on a coarse grid, a large time step (so a few steps move the airfoil) with

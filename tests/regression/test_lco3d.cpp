@@ -18,30 +18,19 @@
 #include "lco2d/lib/lco_run_impl.hpp"
 #include "lco3d/lco3d.hpp"
 #include "support/airfoils.hpp"
+#include "support/driver_files.hpp"
 
 using namespace hilde;
 namespace ex = hilde::examples;
 
 namespace {
 
-std::filesystem::path scratch() {
-  const auto d = std::filesystem::temp_directory_path() / "hilde_lco3d_tests";
-  std::filesystem::create_directories(d);
-  return d;
-}
+std::filesystem::path scratch() { return test_support::scratch_folder("hilde_lco3d_tests"); }
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  REQUIRE(f.good());
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using test_support::slurp;
 
 std::string write_case(const std::string& name, const std::string& text) {
-  const auto p = scratch() / name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p.string();
+  return test_support::write_text(scratch(), name, text);
 }
 
 /// lco2d's tiny test case (coarse grid, large step, loose inner tolerance) as lco2d and lco3d text.

@@ -21,22 +21,17 @@
 #include "hilde/io/summary.hpp"
 #include "steady_airfoil/steady_airfoil.hpp"
 #include "support/airfoils.hpp"
+#include "support/driver_files.hpp"
 
 using namespace hilde;
 namespace ex = hilde::examples;
 
 namespace {
 
-std::filesystem::path scratch() {
-  const auto d = std::filesystem::temp_directory_path() / "hilde_steady_airfoil_tests";
-  std::filesystem::create_directories(d);
-  return d;
-}
+std::filesystem::path scratch() { return test_support::scratch_folder("hilde_steady_airfoil_tests"); }
 
 std::string write_case(const std::string& name, const std::string& text) {
-  const auto p = scratch() / name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p.string();
+  return test_support::write_text(scratch(), name, text);
 }
 
 std::string coarse_case(const std::string& out, const std::string& scheme_lines,

@@ -1,6 +1,7 @@
-// Internal to the steady_airfoil example: the pseudo-time loop, generic over the reconstruction
-// and the flux. Only the per-configuration TUs in this folder include it, each for one solver
-// type (docs/contributing.md); the facade (steady_airfoil.cpp) sees the plain structs below.
+// Internal to the airfoil examples: the steady pseudo-time loop, generic over the reconstruction
+// and the flux. The per-configuration TUs (this folder: Euler; examples/airfoil/lib: RANS and
+// laminar) include it, each for one solver type (docs/contributing.md); the facade
+// (steady_airfoil.cpp) sees the plain structs below.
 #pragma once
 
 #include <algorithm>
@@ -94,7 +95,7 @@ inline VortexDecision decide_vortex(const SteadyAirfoilConfig& cfg, const Airfoi
   return {false, why};
 }
 
-/// The two RANS solver types, each instantiated once (solver_rans_weno5_lde.cpp,
+/// The two RANS solver types, each instantiated once (examples/airfoil/lib/solver_rans_weno5_lde.cpp,
 /// solver_rans_weno5_roe.cpp) and used by steady_airfoil and lco2d.
 using RansSolverLDE = solver::MultiBlockSolver<2, reconstruction::Weno5, flux::LowDiffusionECusp, time::SspRk3, 1,
                                                parallel::SerialCommunicator, AirfoilRans>;

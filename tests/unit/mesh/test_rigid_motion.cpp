@@ -16,6 +16,7 @@
 #include "hilde/solver/multiblock_solver.hpp"
 #include "hilde/viscous/central4.hpp"
 #include "support/ellipse_ogrid.hpp"
+#include "support/uniform_flow_drift.hpp"
 
 using namespace hilde;
 
@@ -212,32 +213,14 @@ mesh::StructuredGrid<2> ring_grid() {
 /// and plunge (0.05 c) about x = 0.25 on an O-grid with far field inside and outside.
 template <class Solver, class... Phys>
 Real uniform_flow_drift(int steps, Phys... phys) {
-  const auto g = ring_grid();
   const mesh::BlockSides<2> sides = mesh::o_grid_sides(mesh::SideKind::far_field);
-  const auto w = testing::ellipse_free_stream(0.0);
-  Solver s(mesh::split_block<2>(g, sides, {2, 1}), w, {}, {}, {}, {}, {}, {}, phys...);
-  solver::ImplicitOptions io;
-  io.cfl = 50;
-  io.cfl_ramp = 0;
-  solver::DualTimeOptions dto;
-  dto.dt = 0.05;
-  dto.max_inner = 6;
-  dto.min_inner = 6;
   const Real k = 0.5;
-  s.start_physical_time();
-  const auto q_inf = s.gas().to_conserved(w);
-  Real drift = 0;
-  for (int n = 0; n < steps; ++n) {
-    const Real t = (n + 1) * dto.dt;
-    s.set_motion(mesh::pitch_plunge(2 * deg * std::sin(k * t), 0.05 * std::sin(k * t + 1), 2 * deg * k * std::cos(k * t),
-                                    0.05 * k * std::cos(k * t + 1), Eigen::Vector2d(0.25, 0)));
-    s.dual_time_step(dto, io);
-    for (int b = 0; b < s.blocks(); ++b)
-      solver::for_each_cell<2>(s.geometry(b).cells(), [&](const std::array<Index, 2>& i) {
-        drift = std::max(drift, (s.cell(b, i) - q_inf).cwiseAbs().maxCoeff());
-      });
-  }
-  return drift;
+  auto motion = [&](Real t) {
+    return mesh::pitch_plunge(2 * deg * std::sin(k * t), 0.05 * std::sin(k * t + 1), 2 * deg * k * std::cos(k * t),
+                              0.05 * k * std::cos(k * t + 1), Eigen::Vector2d(0.25, 0));
+  };
+  return testing::uniform_flow_drift<Solver>(mesh::split_block<2>(ring_grid(), sides, {2, 1}),
+                                             testing::ellipse_free_stream(0.0), motion, steps, phys...);
 }
 }  // namespace
 

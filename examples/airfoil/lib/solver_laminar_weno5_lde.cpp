@@ -1,4 +1,4 @@
-// steady_airfoil laminar configuration "weno5_lde" (flow.model = "laminar"): WENO5 + LowDiffusionECusp, Shen-Zha
+// The airfoil drivers' (steady_airfoil, lco2d) laminar configuration "weno5_lde" (flow.model = "laminar"): WENO5 + LowDiffusionECusp, Shen-Zha
 // 4th-order viscous terms, Sutherland, no-slip adiabatic wall. The only TU that instantiates this
 // MultiBlockSolver (docs/contributing.md, "One configuration per TU").
 #include "hilde/flux/low_diffusion_ecusp.hpp"

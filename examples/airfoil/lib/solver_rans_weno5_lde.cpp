@@ -1,4 +1,4 @@
-// steady_airfoil RANS configuration "weno5_lde" (flow.model = "sa"): WENO5 + LowDiffusionECusp, Shen-Zha 4th-order
+// The airfoil drivers' (steady_airfoil, lco2d) RANS configuration "weno5_lde" (flow.model = "sa"): WENO5 + LowDiffusionECusp, Shen-Zha 4th-order
 // viscous terms, Spalart-Allmaras, no-slip wall. The only TU that instantiates this MultiBlockSolver
 // (docs/contributing.md, "One configuration per TU").
 #include "hilde/flux/low_diffusion_ecusp.hpp"
