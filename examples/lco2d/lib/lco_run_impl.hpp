@@ -24,6 +24,7 @@
 #include "hilde/structure/rigid.hpp"
 #include "lco2d/lco2d.hpp"
 #include "lco2d/lib/lco2d_output.hpp"
+#include "lco2d/lib/lco_run_3d.hpp"
 #include "steady_airfoil/lib/run_airfoil_impl.hpp"
 
 namespace hilde::examples::lco2d_detail {
@@ -37,25 +38,6 @@ template <int D>
 inline constexpr io::Magic ck_magic = "hilde-lco2d-ck1";
 template <>
 inline constexpr io::Magic ck_magic<3> = "hilde-lco3d-ck1";
-
-/// The RANS/LES switch of a DES run as two more cell arrays per block: "des_les" (1 where the
-/// length scale is below the wall distance) and "des_fd" (DDES's shielding f_d; 0 in RANS), from
-/// the solver's per-cell values in cell order (last axis fastest) into VTK's order.
-template <int D>
-void add_des_switch(std::vector<std::vector<io::VtkArray>>& fields, const std::vector<solver::BlockField<D>>& state,
-                    const std::vector<std::vector<Real>>& sw) {
-  for (std::size_t l = 0; l < fields.size(); ++l) {
-    const auto n = state[l].cells();
-    auto flat = [&](const std::array<Index, D>& i) {
-      Index o = 0;
-      for (int d = 0; d < D; ++d) o = o * n[d] + i[d];
-      return std::size_t(o);
-    };
-    for (int part = 0; part < 2; ++part)
-      fields[l].push_back(io::make_cell_array<D>(part == 0 ? "des_les" : "des_fd", 1, n,
-                                                 [&](const std::array<Index, D>& i, Real* o) { o[0] = sw[l][2 * flat(i) + std::size_t(part)]; }));
-  }
-}
 
 /// The steady start: pseudo iterations of the steady equations at the pose `still` with the grid
 /// at rest, to startup.steady_drop_orders or startup.steady_max_iterations; figures into r.
@@ -114,39 +96,6 @@ void steady_start(Solver& s, const mesh::RigidMotion<Solver::dim>& still, const 
                   converged ? "steady start converged"
                             : "warning: steady start NOT converged (startup.steady_max_iterations reached)",
                   r.steady_iterations, r.steady_drop, r.steady_seconds, r.steady_cl, r.steady_cm));
-}
-
-/// lco3d's start from an lco2d checkpoint of the same section case: its time levels extruded over
-/// the span (the 2D block b fills the 3D blocks b * span_blocks + m), plus a spanwise velocity
-/// w = amplitude U_inf sin(2 pi z / span) at constant pressure; the structure, the phase and the
-/// history go on from the checkpoint.
-struct SectionStart {
-  std::string checkpoint;  ///< empty: none
-  Real amplitude = 0;
-  Real span = 1;
-  int span_blocks = 1;
-};
-
-/// The 2D fields f2 (conserved, 2 + 2 + S per cell) extruded into fields shaped as f3 (3 + 2 + S).
-template <int S, class Geometry>
-void extrude_fields(const std::vector<solver::BlockField<2>>& f2, std::vector<solver::BlockField<3>>& f3,
-                    const std::vector<Geometry>& geometry, const SectionStart& st, Real u_inf) {
-  constexpr Real two_pi = 2 * 3.14159265358979323846;
-  for (std::size_t b = 0; b < f3.size(); ++b) {
-    const auto& src = f2[b / std::size_t(st.span_blocks)];
-    auto& dst = f3[b];
-    solver::for_each_cell<3>(dst.cells(), [&](const std::array<Index, 3>& i) {
-      const Real* q = src.cell({i[0], i[1]});
-      Real* o = dst.cell(i);
-      const Real w = st.amplitude * u_inf * std::sin(two_pi * geometry[b].centroid(i)[2] / st.span);
-      o[0] = q[0];
-      o[1] = q[1];
-      o[2] = q[2];
-      o[3] = q[0] * w;
-      o[4] = q[3] + 0.5 * q[0] * w * w;  // the same pressure
-      for (int k = 0; k < S; ++k) o[5 + k] = q[4 + k];
-    });
-  }
 }
 
 /// The coupled run of lco2d (D = 2: grid = pb.grid) and lco3d (D = 3: grid the section pb.grid
