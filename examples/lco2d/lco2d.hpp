@@ -68,6 +68,7 @@ struct Lco2dConfig {
   bool full_coupling = true;
   Real structure_tolerance = 1e-6;
   Real loads_tolerance = 0;  ///< full coupling: end a step also when c_l, c_m settled to this (0: off)
+  bool extrapolate = false;  ///< start each BDF2 step from 2 Q^n - Q^{n-1} (flow and structure)
   // stop
   Real t_end = 2000;           ///< [c/U_inf]
   Real lco_tolerance = 1e-3;   ///< cycle-to-cycle relative amplitude change of a converged LCO
@@ -89,7 +90,10 @@ struct Lco2dConfig {
 [[nodiscard]] Lco2dConfig read_lco2d_case(io::CaseFile& cf, std::string_view default_directory = "lco2d_out");
 [[nodiscard]] std::string lco2d_key_table();
 [[nodiscard]] Lco2dConfig default_lco2d_config();  ///< the built-in full Case E (lco2d --full)
-/// The README's quick case: Case E on a coarse grid for a short record (lco2d without --case).
+/// The README's main job (lco2d without --case): Case E on 193 x 97 from its steady start at
+/// h = 6 mm with the fast inner iteration, to the converged LCO (= cases/case_e_193_fast.toml).
+[[nodiscard]] Lco2dConfig main_lco2d_config();
+/// The quick case: Case E on a coarse grid for a short record (lco2d --quick).
 [[nodiscard]] Lco2dConfig quick_lco2d_config();
 [[nodiscard]] Lco2dConfig load_lco2d_case(const std::string& path);
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The repository stands alone: copy it (the files git tracks, plus untracked ones it does not ignore,
 # as they are in the work tree) into a fresh temporary folder with no `shared` folder anywhere above
-# it, build the main job's driver there, and run its built-in default case briefly from an unrelated
+# it, build the main job's driver there, and run its built-in quick case briefly from an unrelated
 # working directory. Fails if the build, the run or any default reaches outside the copy, and if a
 # file of the copy points at the project's design folder beside the repository (which users lack).
 # usage: test_standalone.sh SOURCE_DIR [CXX_COMPILER]
@@ -43,16 +43,17 @@ cfg=(-S "$repo" -B "$tmp/build" -DCMAKE_BUILD_TYPE=None -DHILDE_BUILD_TESTS=OFF 
 cmake "${cfg[@]}" >"$tmp/configure.log" 2>&1 || { tail -30 "$tmp/configure.log"; fail "configure"; }
 cmake --build "$tmp/build" -j2 --target lco2d >"$tmp/build.log" 2>&1 || { tail -40 "$tmp/build.log"; fail "build"; }
 
-# run the built-in default case (no --case: default geometry, grid and structure) for 2 steps,
-# from a working directory that is neither the repository nor the build folder
+# run the built-in quick case (no --case: default geometry and structure on a coarse grid; the
+# main case's steady start on 193 x 97 is too long at -O0) for 2 steps, from a working directory
+# that is neither the repository nor the build folder
 mkdir -p "$tmp/elsewhere"
 cd "$tmp/elsewhere"
 set +e
-OMP_NUM_THREADS=1 "$tmp/build/examples/lco2d" --t-end 0.02 --out out --summary out/summary.json >run.log 2>&1
+OMP_NUM_THREADS=1 "$tmp/build/examples/lco2d" --quick --t-end 0.02 --out out --summary out/summary.json >run.log 2>&1
 rc=$?
 set -e
 cat run.log
 ((rc == 0)) || fail "lco2d exited with code $rc"
 grep -q '"steps": 2' out/summary.json || fail "the run did not make its 2 steps (out/summary.json)"
 [[ -f out/history.csv ]] || fail "no out/history.csv"
-echo "test_standalone: OK (a copy in $tmp built lco2d and ran its default case without anything outside it)"
+echo "test_standalone: OK (a copy in $tmp built lco2d and ran its built-in quick case without anything outside it)"

@@ -243,6 +243,54 @@ TEST_CASE("lco2d: a left-hand side kept over inner iterations (time.lhs_every) r
   }
 }
 
+TEST_CASE("lco2d: an extrapolated start (time.extrapolate) reaches the same steps and restarts exactly",
+          "[regression][lco2d]") {
+  // only the first iterate of a BDF2 step changes (2 Q^n - Q^{n-1} for flow and structure): from
+  // the steady start (a flow smooth in time) with every step converged to a max-norm of 1e-9 the
+  // motion is the same to that level, in fewer inner iterations; the levels it uses are those a
+  // checkpoint holds, so a restart continues bit for bit
+  auto tight = [](const std::string& out, bool extrapolate, Real t_end) {
+    auto c = tiny_case(out, t_end, "[startup]\nfield = \"steady\"\n");
+    c.max_inner = 300;
+    c.cfl = 1000;
+    c.cfl_ramp = 6;
+    c.criterion = "max";
+    c.max_norm = 1e-9;
+    c.extrapolate = extrapolate;
+    return c;
+  };
+  const auto a = ex::run_lco2d(tight("x_off", false, 0.4));
+  const auto b = ex::run_lco2d(tight("x_on", true, 0.4));
+  REQUIRE(a.steps == 8);
+  REQUIRE(b.steps == 8);
+  const auto ha = history_rows(scratch() / "x_off" / "history.csv");
+  const auto hb = history_rows(scratch() / "x_on" / "history.csv");
+  REQUIRE(ha.size() == 8);
+  REQUIRE(hb.size() == 8);
+  for (std::size_t k = 0; k < ha.size(); ++k) {
+    INFO("step " << k + 1);
+    CHECK(ha[k][13] == 1);  // converged, both
+    CHECK(hb[k][13] == 1);
+    CHECK(std::abs(ha[k][2] - hb[k][2]) < 1e-12);  // h [chord]
+    CHECK(std::abs(ha[k][4] - hb[k][4]) < 1e-10);  // alpha [deg]
+    CHECK(std::abs(ha[k][5] - hb[k][5]) < 1e-9);   // c_l
+  }
+  // the first (BDF1) step is the same computation; the later ones start closer (measured: 85 and 68
+  // inner iterations in step 8)
+  CHECK(ha[0][8] == hb[0][8]);
+  INFO("inner iterations: " << a.inner_total << " from Q^n, " << b.inner_total << " extrapolated");
+  CHECK(b.inner_total < a.inner_total);
+  CHECK(slurp(scratch() / "x_off" / "history.csv") != slurp(scratch() / "x_on" / "history.csv"));
+
+  const auto first = ex::run_lco2d(tight("x_split", true, 0.2));
+  REQUIRE(first.steps == 4);
+  const auto ck = (scratch() / "x_split" / "checkpoint.bin").string();
+  const auto second = ex::run_lco2d(tight("x_split", true, 0.4), {}, ck);
+  REQUIRE(second.steps == 8);
+  CHECK(slurp(scratch() / "x_on" / "history.csv") == slurp(scratch() / "x_split" / "history.csv"));
+  CHECK(slurp(scratch() / "x_on" / "checkpoint.bin") == slurp(ck));
+}
+
 TEST_CASE("lco2d: a stop request leaves a checkpoint that continues exactly", "[regression][lco2d]") {
   const auto whole = ex::run_lco2d(tiny_case("whole2", 0.3));
   REQUIRE(whole.steps == 6);
@@ -378,6 +426,38 @@ TEST_CASE("lco2d: the shipped case files load and say what their comments say", 
   CHECK(fast.airfoil.nj == e.airfoil.nj);
   CHECK(fast.airfoil.mach == e.airfoil.mach);
   CHECK(fast.full_coupling == e.full_coupling);
+
+  // the built-in main case (lco2d without --case, the README's main job) is case_e_193_fast.toml:
+  // case_e_193_h60.toml with the fast inner iteration
+  const auto m = ex::main_lco2d_config();
+  const auto file = ex::load_lco2d_case((dir / "case_e_193_fast.toml").string());
+  const auto h60 = ex::load_lco2d_case((dir / "case_e_193_h60.toml").string());
+  for (const auto* c : {&file, &h60}) {
+    CHECK(m.airfoil.ni == c->airfoil.ni);
+    CHECK(m.airfoil.nj == c->airfoil.nj);
+    CHECK(m.airfoil.mach == c->airfoil.mach);
+    CHECK(m.airfoil.flow_reynolds == c->airfoil.flow_reynolds);
+    CHECK(m.alpha0_deg == c->alpha0_deg);
+    CHECK(m.initial_pitch_deg == c->initial_pitch_deg);
+    CHECK(m.initial_h == c->initial_h);
+    CHECK(m.steady_start == c->steady_start);
+    CHECK(m.dt == c->dt);
+    CHECK(m.t_end == c->t_end);
+    CHECK(m.lco_tolerance == c->lco_tolerance);
+    CHECK(m.lco_cycles == c->lco_cycles);
+    CHECK(m.lco_reference_plunge == c->lco_reference_plunge);
+    CHECK(m.checkpoint_every == c->checkpoint_every);
+  }
+  CHECK(m.steady_start);
+  CHECK(m.initial_h == 0.02);
+  CHECK(m.loads_tolerance == file.loads_tolerance);
+  CHECK(m.extrapolate == file.extrapolate);
+  CHECK(m.lhs_refactor == file.lhs_refactor);
+  CHECK(m.drop_orders == file.drop_orders);
+  CHECK(m.max_inner == file.max_inner);
+  CHECK((m.loads_tolerance == 1e-8 && m.extrapolate && m.lhs_refactor));
+  CHECK(h60.loads_tolerance == 0);
+  CHECK(!h60.extrapolate);
 }
 
 TEST_CASE("lco2d: bad case files name the key", "[regression][lco2d][case]") {

@@ -178,6 +178,11 @@ Lco2dConfig read_lco2d_case(io::CaseFile& cf, std::string_view default_directory
                               "full coupling: a step may also end when c_l and c_m changed by less than this between "
                               "two inner iterations (with structure.tolerance), before the flow criterion holds; 0: "
                               "off (docs/performance.md, \"Loads criterion\") [-]");
+  c.extrapolate = cf.boolean("time.extrapolate", false,
+                             "start every BDF2 step's inner iterations from the linear extrapolation 2 Q^n - Q^{n-1} "
+                             "of the flow (and of the 2-DOF structure) instead of Q^n: the same converged step from a "
+                             "closer start, so fewer iterations to a loads or max-norm criterion (docs/performance.md, "
+                             "\"Extrapolated start\") [-]");
   if (c.loads_tolerance > 0 && (c.structure != StructureKind::pitch_plunge || !c.full_coupling))
     cf.fail("time.loads_tolerance", "applies to structure.model = \"2dof\" with structure.coupling = \"full\" only");
   c.cfl = cf.real("time.cfl", io::Range{.low = 0, .high = 1e8, .open_low = true}, 1000.0,
@@ -247,6 +252,35 @@ Lco2dConfig default_lco2d_config() {
   Lco2dConfig c = read_lco2d_case(cf);
   cf.finish();
   c.label = "Case E (M = 0.768, initial pitch 0.05 deg, alpha_0 = 0.75 deg)";
+  return c;
+}
+
+namespace {
+/// The keys of the built-in main case over the defaults: examples/lco2d/cases/case_e_193_fast.toml
+/// without its comments and output keys (a regression test holds the two equal).
+constexpr const char* main_case_keys = R"([structure]
+initial_h = 0.02
+[startup]
+field = "steady"
+[time]
+dt = 0.04
+loads_tolerance = 1e-8
+extrapolate = true
+lhs_refactor = true
+[stop]
+t_end = 3000.0
+lco_reference = "plunge"
+[output]
+checkpoint_every = 500
+)";
+}  // namespace
+
+Lco2dConfig main_lco2d_config() {
+  io::CaseFile cf = io::CaseFile::from_string(main_case_keys, "<built-in main case>");
+  Lco2dConfig c = read_lco2d_case(cf);
+  cf.finish();
+  c.source = "<built-in main case>";
+  c.label = "Case E, 193 x 97, dt 0.04, steady start at h = 6 mm, fast inner iteration";
   return c;
 }
 

@@ -41,6 +41,7 @@ solver::DualTimeOptions dual_time_options(const Lco2dConfig& c) {
                                          : solver::InnerCriterion::either;
   dto.l2_drop_orders = c.drop_orders;
   dto.max_norm = c.max_norm;
+  dto.extrapolate = c.extrapolate;
   return dto;
 }
 

@@ -4,7 +4,9 @@
 //   full:  inside every pseudo iteration of a physical step, one flow iteration, the loads of the
 //          new flow state, one structural pseudo iteration (eq. 45) and the grid moved to the new
 //          pose; the step ends when both the flow criterion (eq. 41) and the structural max-norm
-//          criterion hold (the paper's "fully coupled" procedure).
+//          criterion hold (the paper's "fully coupled" procedure). With DualTimeOptions::extrapolate
+//          the step starts from the linear extrapolation of both the flow and (when the model
+//          offers extrapolate()) the structure; only the starting iterate changes.
 //   loose: the structure is advanced once per physical step, to convergence, with the loads of
 //          the end of the previous step; then the flow iterates on the fixed new position (a
 //          conventional staggered scheme, so the difference can be measured).
@@ -111,6 +113,11 @@ class FluidStructure {
         if (!St::dynamic || rep.structure_residual <= m_options.structure_tolerance) break;
       }
       place();
+    } else if (dto.extrapolate) {
+      if constexpr (requires { m_structure.extrapolate(); }) {
+        m_structure.extrapolate();  // the pose the extrapolated flow belongs to
+        place();
+      }
     }
     m_flow.begin_physical_step(dto);
     decltype(m_forces) last{};  // the loads of the previous inner iteration (loads_tolerance)

@@ -98,6 +98,9 @@ struct DualTimeOptions {
   InnerCriterion criterion = InnerCriterion::l2_drop;
   Real l2_drop_orders = 4;  ///< for l2_drop / either
   Real max_norm = 1e-6;     ///< for max_norm / either
+  /// Start a BDF2 step's inner iterations from 2 Q^n - Q^{n-1} (solver/level_extrapolation.hpp)
+  /// instead of Q^n; a coupler (coupling/) extrapolates the structure alike. Same converged state.
+  bool extrapolate = false;
 
   void validate() const {
     require(std::isfinite(dt) && dt > 0, "DualTimeOptions: dt must be > 0, got " + std::to_string(dt));

@@ -36,6 +36,7 @@
 #include "hilde/solver/errors.hpp"
 #include "hilde/solver/implicit_options.hpp"
 #include "hilde/solver/implicit_workspace.hpp"
+#include "hilde/solver/level_extrapolation.hpp"
 #include "hilde/solver/local_time_step.hpp"
 #include "hilde/solver/multiblock_options.hpp"
 #include "hilde/solver/physics.hpp"
@@ -293,7 +294,11 @@ class MultiBlockSolver {
     m_physical_dt = dto.dt;
     m_in_step = true;
     m_implicit.invalidate_lhs();
+    if (dto.extrapolate && m_bdf[2] != 0)
+      m_extrapolation_kept = extrapolate_levels<D>(m_u, m_qn, m_qnm1, m_gas, [&](auto&& f) { for_each_local_block(f); });
   }
+  /// Per local block, the cells that started the last extrapolated step from Q^n (not physical).
+  [[nodiscard]] const std::vector<Index>& extrapolation_kept() const { return m_extrapolation_kept; }
   /// Inner iteration m (from 0) of the current physical step: one implicit pseudo iteration of
   /// eq. 41 at the pseudo CFL io.cfl_at(m); returns the norms of its right-hand side before the
   /// update. Throws NonPhysicalState (state restored). Collective.
@@ -331,14 +336,8 @@ class MultiBlockSolver {
     return TimeLevels{m_u, m_qn, m_qnm1, m_time, m_steps, m_iterations};
   }
   void restore(TimeLevels t) {
-    auto same_shape = [&](const State& x, bool may_be_empty) {
-      if (may_be_empty && x.empty()) return true;
-      if (x.size() != m_u.size()) return false;
-      for (std::size_t l = 0; l < x.size(); ++l)
-        if (x[l].size() != m_u[l].size() || x[l].cells() != m_u[l].cells()) return false;
-      return true;
-    };
-    require(same_shape(t.u, false) && same_shape(t.qn, true) && same_shape(t.qnm1, true),
+    require(same_layout(t.u, m_u) && (t.qn.empty() || same_layout(t.qn, m_u)) &&
+                (t.qnm1.empty() || same_layout(t.qnm1, m_u)),
             "MultiBlockSolver::restore: the time levels do not match this solver's blocks");
     m_u = std::move(t.u);
     m_qn = std::move(t.qn);
@@ -485,6 +484,7 @@ class MultiBlockSolver {
   State m_k, m_qn, m_qnm1;
   ImplicitWorkspace<D, gas_type> m_implicit;
   std::array<Real, 3> m_bdf{1.0, 1.0, 0.0};
+  std::vector<Index> m_extrapolation_kept;
   ViscousData<D, gas_type, P> m_viscous;
   Real m_physical_dt = 1;
   bool m_in_step = false;

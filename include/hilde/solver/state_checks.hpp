@@ -82,6 +82,15 @@ void check_physical(const BlockSet<D, C>& bs, const std::vector<field::BlockFiel
   }
 }
 
+/// Whether two multi-block states have the same blocks, each with the same cells and size.
+template <int D>
+[[nodiscard]] bool same_layout(const std::vector<field::BlockField<D>>& x, const std::vector<field::BlockField<D>>& y) {
+  if (x.size() != y.size()) return false;
+  for (std::size_t l = 0; l < x.size(); ++l)
+    if (x[l].size() != y[l].size() || x[l].cells() != y[l].cells()) return false;
+  return true;
+}
+
 /// Throws std::invalid_argument unless `source` is empty or one field per local block of `u`,
 /// with its cells and n_vars variables per cell (MultiBlockSolver::set_source).
 template <int D>

@@ -162,6 +162,13 @@ class PitchPlunge2Dof {
     m_in_step = true;
   }
 
+  /// Inside a BDF2 step: takes the linear extrapolation 2 S^n - S^{n-1} as the iterate (the start
+  /// of a coupled step whose flow starts alike, DualTimeOptions::extrapolate); a BDF1 step keeps S^n.
+  void extrapolate() {
+    require(m_in_step, "PitchPlunge2Dof: extrapolate outside a step (call begin_step first)");
+    if (m_bdf2) m_state = 2.0 * m_state_n - m_state_nm1;
+  }
+
   /// One pseudo iteration of eq. 45 with the given loads (of the latest flow iterate). Returns the
   /// max-norm of the residual Q - M (a0 S^m - a1 S^n + a2 S^{n-1})/dt - K S^m before the update.
   Real pseudo_iteration(const Loads& loads) {

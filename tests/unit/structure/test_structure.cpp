@@ -419,6 +419,40 @@ TEST_CASE("PitchPlunge2Dof: fully coupled pseudo iterations converge to the mono
   }
 }
 
+TEST_CASE("PitchPlunge2Dof: an extrapolated start reaches the same step in fewer pseudo iterations",
+          "[structure]") {
+  auto p = PitchPlungeParameters::nlr7301_m0768();
+  p.mu = 30;
+  const Real alpha0 = 0.75 * deg, dt = 0.05, dtau = 2.0;
+  const LinearLoads aero{.a = 2 * std::numbers::pi, .b = -0.2};
+  const Pose initial{.h = 0.001, .alpha = alpha0 + 0.5 * deg, .alpha_dot = 0.002};
+  PitchPlunge2Dof a(p, alpha0, initial, dtau), b(p, alpha0, initial, dtau);
+  a.start(0);
+  b.start(0);
+  int iters_a = 0, iters_b = 0;
+  for (int n = 0; n < 30; ++n) {
+    const Vec4 sn = b.state(), snm1 = b.checkpoint().state_nm1;
+    iters_a += coupled_step(a, aero, dt, 1e-14);
+    b.begin_step(dt, true);
+    b.extrapolate();
+    // the first step is BDF1 (no S^{n-1}): the start stays S^n; then 2 S^n - S^{n-1}, exactly
+    if (n == 0)
+      CHECK(b.state() == sn);
+    else
+      CHECK(b.state() == Vec4(2.0 * sn - snm1));
+    int m = 1;
+    while (b.pseudo_iteration(aero(b.pose())) >= 1e-14 && m < 500) ++m;
+    b.end_step();
+    iters_b += m;
+    const Real diff = (a.state() - b.state()).cwiseAbs().maxCoeff();
+    CAPTURE(n, sci(diff));
+    REQUIRE(diff < 1e-12);  // the same step: both iterated to a residual of 1e-14 (states ~1e-3)
+  }
+  CAPTURE(iters_a, iters_b);
+  CHECK(iters_b < iters_a);
+  CHECK_THROWS_WITH(a.extrapolate(), Catch::Contains("outside a step"));
+}
+
 TEST_CASE("PitchPlunge2Dof: checkpoint and restore reproduce the continued run bitwise", "[structure]") {
   const auto p = PitchPlungeParameters::nlr7301_m0768();
   const Real alpha0 = 0.75 * deg, dt = 0.05, dtau = 2.0;
