@@ -54,8 +54,8 @@ endif()
 # Every public header compiles on its own: one generated TU per header.
 file(GLOB_RECURSE HILDE_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/include/hilde/*.hpp)
-if(NOT TARGET hilde::toml)  # these two include <toml.hpp>
-  list(FILTER HILDE_PUBLIC_HEADERS EXCLUDE REGEX "^hilde/io/(case_file|detail/case_file_text)\\.hpp$")
+if(NOT TARGET hilde::toml)  # these three include <toml.hpp>
+  list(FILTER HILDE_PUBLIC_HEADERS EXCLUDE REGEX "^hilde/io/(case_file|case_keys|detail/case_file_text)\\.hpp$")
 endif()
 set(_surrogates "")
 foreach(h ${HILDE_PUBLIC_HEADERS})
