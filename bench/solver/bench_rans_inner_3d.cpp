@@ -8,7 +8,10 @@
 // settings (CFL 1000 after a 6-iteration ramp, one symmetric sweep, kept line systems, the
 // left-hand side kept over the step: time.lhs_every = 100).
 //   BM_Inner2d/threads, BM_Inner3d/threads: one inner iteration after the ramp; ns_per_cell, and
-//     bytes_per_cell: the resident memory the solver added when it was built and iterated, per cell.
+//     bytes_per_cell: the resident memory the solver added when it was built and iterated, per cell;
+//   BM_Inner2dRefactor, BM_Inner2dSingle: the 2D one with lco2d's main case's time.lhs_refactor
+//     (the raw blocks kept too), and with time.lhs_single on top (the kept systems in float).
+// Run one benchmark per process (--benchmark_filter) for bytes_per_cell: a process reuses freed pages.
 #include <benchmark/benchmark.h>
 
 #include <fstream>
@@ -46,13 +49,18 @@ examples::SteadyAirfoilConfig section(int dim) {
   return cfg;
 }
 
-solver::ImplicitOptions inner_options() {
+/// Variants of the kept left-hand side: lco2d's defaults, + lhs_refactor, + lhs_single.
+enum class Lhs { kept, refactor, single };
+
+solver::ImplicitOptions inner_options(Lhs v) {
   solver::ImplicitOptions io;
   io.cfl = 1000;
   io.cfl_start = 1;
   io.cfl_ramp = 6;
   io.cache_lines = true;
   io.lhs_every = 100;
+  io.lhs_refactor = v != Lhs::kept;
+  io.lhs_single = v == Lhs::single;
   return io;
 }
 
@@ -63,7 +71,7 @@ struct Started {
 };
 
 /// The solver of dimension D after its steady start (built once per process).
-template <class Solver>
+template <class Solver, Lhs V>
 const Started<Solver>& started() {
   static const Started<Solver> st = [] {
     constexpr int D = Solver::dim;
@@ -105,25 +113,26 @@ const Started<Solver>& started() {
     so.cfl = 50;
     so.cfl_ramp = 100;
     so.cache_lines = true;
+    so.lhs_single = V == Lhs::single;  // (a double cache freed later would stay in the resident set)
     for (int it = 0; it < 100; ++it) (void)out.s->implicit_pseudo_step(so);
     // one dual-time step so that the time levels and the kept line systems exist
     solver::DualTimeOptions dto;
     dto.dt = 0.04;
     dto.max_inner = 10;
     out.s->start_physical_time();
-    (void)out.s->dual_time_step(dto, inner_options());
+    (void)out.s->dual_time_step(dto, inner_options(V));
     out.bytes_per_cell = (resident_bytes() - before) / static_cast<double>(out.s->total_cells());
     return out;
   }();
   return st;
 }
 
-template <class Solver>
+template <class Solver, Lhs V = Lhs::kept>
 void BM_Inner(benchmark::State& state) {
   if (!bench::set_threads(state)) return;
-  const auto& st = started<Solver>();
+  const auto& st = started<Solver, V>();
   Solver s = *st.s;
-  const solver::ImplicitOptions io = inner_options();
+  const solver::ImplicitOptions io = inner_options(V);
   solver::DualTimeOptions dto;
   dto.dt = 0.04;
   s.begin_physical_step(dto);
@@ -146,6 +155,8 @@ void BM_Inner(benchmark::State& state) {
 #endif
 BENCHMARK(BM_Inner<Solver2>)->Name("BM_Inner2d") HILDE_BENCH_THREADS->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Inner<Solver3>)->Name("BM_Inner3d") HILDE_BENCH_THREADS->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Inner<Solver2, Lhs::refactor>)->Name("BM_Inner2dRefactor") HILDE_BENCH_THREADS->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Inner<Solver2, Lhs::single>)->Name("BM_Inner2dSingle") HILDE_BENCH_THREADS->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

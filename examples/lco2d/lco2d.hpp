@@ -65,6 +65,7 @@ struct Lco2dConfig {
   Index lhs_every = 100;    ///< rebuild the implicit left-hand side every this many inner iterations (and when the CFL changes)
   Index steady_lhs_every = 1;  ///< the same in the steady start
   bool lhs_refactor = false;   ///< in the CFL ramp, refactor the kept blocks instead of rebuilding
+  bool lhs_single = false;     ///< the kept line systems in single precision
   bool full_coupling = true;
   Real structure_tolerance = 1e-6;
   Real loads_tolerance = 0;  ///< full coupling: end a step also when c_l, c_m settled to this (0: off)

@@ -307,9 +307,10 @@ TEST_CASE("lco2d: the shipped case files load and say what their comments say", 
   CHECK(m.loads_tolerance == file.loads_tolerance);
   CHECK(m.extrapolate == file.extrapolate);
   CHECK(m.lhs_refactor == file.lhs_refactor);
+  CHECK(m.lhs_single == file.lhs_single);
   CHECK(m.drop_orders == file.drop_orders);
   CHECK(m.max_inner == file.max_inner);
-  CHECK((m.loads_tolerance == 1e-8 && m.extrapolate && m.lhs_refactor));
+  CHECK((m.loads_tolerance == 1e-8 && m.extrapolate && m.lhs_refactor && m.lhs_single));
   CHECK(h60.loads_tolerance == 0);
   CHECK(!h60.extrapolate);
 }
@@ -338,6 +339,7 @@ TEST_CASE("lco2d: bad case files name the key", "[regression][lco2d][case]") {
   CHECK_THAT(renamed.what(), Catch::Contains("flow.aoa_deg") && Catch::Contains("structure.initial_pitch_deg"));
   CHECK(error_of("[time]\nlhs_every = 3\ncache_lines = false\n").key() == "time.lhs_every");
   CHECK(error_of("[time]\nlhs_every = 0\n").key() == "time.lhs_every");
+  CHECK(error_of("[time]\nlhs_single = true\ncache_lines = false\n").key() == "time.lhs_single");
   CHECK(error_of("[structure]\ncoupling = \"loose\"\n[time]\nloads_tolerance = 1e-7\n").key() ==
         "time.loads_tolerance");
 }

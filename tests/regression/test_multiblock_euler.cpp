@@ -71,14 +71,16 @@ TEST_CASE("a left-hand side kept over implicit iterations (lhs_every) converges 
           "[regression][multiblock][implicit]") {
   // the LHS steers the iteration only: rebuilt every iteration or every 4th (and at every change
   // of the ramp's CFL), both runs reach the same converged state; the kept one is not the same
-  // computation (its iterates differ)
-  auto run = [](Index every, std::vector<Real>& l2) {
+  // computation (its iterates differ); so does a kept LHS in single precision, refactored in the
+  // ramp (lhs_single, lhs_refactor): the residual stays double
+  auto run = [](Index every, std::vector<Real>& l2, bool single = false) {
     Solver s(ellipse_blocks(48, 24, {2, 2}), free_stream(0.02));
     solver::ImplicitOptions io;
     io.cfl = 50;
     io.cfl_ramp = 10;
     io.cache_lines = true;
     io.lhs_every = every;
+    io.lhs_single = io.lhs_refactor = single;
     for (int it = 0; it < 400; ++it) l2.push_back(s.implicit_pseudo_step(io).l2);
     return s.forces(1.0, 0.25, 0.0);
   };
@@ -93,4 +95,12 @@ TEST_CASE("a left-hand side kept over implicit iterations (lhs_every) converges 
   CHECK(std::abs(fa.cd - fb.cd) < 1e-9);
   CHECK(a[5] == b[5]);    // the ramp rebuilds every iteration: the same iterates
   CHECK(a[20] != b[20]);  // after it the kept LHS gives other iterates
+  std::vector<Real> c;
+  const auto fc = run(4, c, true);
+  INFO("drop " << c.back() / c.front() << " (every 4th, single precision, refactored in the ramp)");
+  CHECK(c.back() < 1e-9 * c.front());
+  CHECK(std::abs(fa.cl - fc.cl) < 1e-9);
+  CHECK(std::abs(fa.cm - fc.cm) < 1e-9);
+  CHECK(std::abs(fa.cd - fc.cd) < 1e-9);
+  CHECK(c[1] != b[1]);  // the float sweeps give other iterates from the first backward half sweep on
 }

@@ -211,6 +211,12 @@ Lco2dConfig read_lco2d_case(io::CaseFile& cf, std::string_view default_directory
                               "kept Jacobians (cheaper ramp iterations; less robust in an impulsive start) "
                               "(docs/performance.md, \"Frozen left-hand side\") [-]");
   if (c.lhs_refactor && c.lhs_every == 1) cf.fail("time.lhs_refactor", "needs time.lhs_every > 1");
+  c.lhs_single = cf.boolean("time.lhs_single", false,
+                            "keep the line systems in single precision and run the later Gauss-Seidel sweeps in "
+                            "float: half their memory (0.5 kB per cell less on 2D RANS, 0.7 with time.lhs_refactor); the residual "
+                            "stays double, so the converged steps are the same, not the iterates (docs/performance.md, \"Single-"
+                            "precision line systems\") [-]");
+  if (c.lhs_single && !c.cache_lines) cf.fail("time.lhs_single", "needs time.cache_lines = true");
   // [stop]
   c.t_end = cf.real("stop.t_end", io::Range{.low = 0, .high = 1e7, .open_low = true}, 2000.0,
                     "stop at this time at the latest [c/U_inf]");
@@ -267,6 +273,7 @@ dt = 0.04
 loads_tolerance = 1e-8
 extrapolate = true
 lhs_refactor = true
+lhs_single = true
 [stop]
 t_end = 3000.0
 lco_reference = "plunge"

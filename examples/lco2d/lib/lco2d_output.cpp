@@ -54,6 +54,7 @@ solver::ImplicitOptions implicit_options(const Lco2dConfig& c) {
   io.cache_lines = c.cache_lines;
   io.lhs_every = c.lhs_every;
   io.lhs_refactor = c.lhs_refactor;
+  io.lhs_single = c.lhs_single;
   return io;
 }
 

@@ -47,7 +47,7 @@ class BlockTridiagonal {
       b[j].noalias() -= m_lw[j] * b[j - 1];
       invert(j, diag[j]);
     }
-    back_substitute(m_inv, upper, b);
+    back_substitute<Real>(m_inv, upper, b);
   }
 
   /// Factorises the system without a right-hand side (the same operations on the blocks as
@@ -80,12 +80,18 @@ class BlockTridiagonal {
   /// for bit.
   static void substitute(std::span<const Block> inv, std::span<const Block> lw, std::span<const Block> upper,
                          std::span<Vec> b) {
+    substitute_as<Real>(inv, lw, upper, b);
+  }
+  /// substitute() in scalar S (e.g. float factors of a single-precision left-hand side).
+  template <class S>
+  static void substitute_as(std::span<const Eigen::Matrix<S, N, N>> inv, std::span<const Eigen::Matrix<S, N, N>> lw,
+                            std::span<const Eigen::Matrix<S, N, N>> upper, std::span<Eigen::Matrix<S, N, 1>> b) {
     const std::size_t n = b.size();
     if (inv.size() != n || lw.size() != n || upper.size() != n)
       throw std::invalid_argument("BlockTridiagonal::substitute: inv, lw, upper and b must have the same length");
     if (n == 0) return;
     for (std::size_t j = 1; j < n; ++j) b[j].noalias() -= lw[j] * b[j - 1];
-    back_substitute(inv, upper, b);
+    back_substitute<S>(inv, upper, b);
   }
 
   /// Inverse of a small block by Gauss–Jordan elimination with partial pivoting (fixed-size loops:
@@ -119,11 +125,13 @@ class BlockTridiagonal {
   }
 
  private:
-  static void back_substitute(std::span<const Block> inv, std::span<const Block> upper, std::span<Vec> b) {
+  template <class S>
+  static void back_substitute(std::span<const Eigen::Matrix<S, N, N>> inv, std::span<const Eigen::Matrix<S, N, N>> upper,
+                              std::span<Eigen::Matrix<S, N, 1>> b) {
     const std::size_t n = b.size();
     b[n - 1] = inv[n - 1] * b[n - 1];
     for (std::size_t j = n - 1; j-- > 0;) {
-      const Vec r = b[j] - upper[j] * b[j + 1];
+      const Eigen::Matrix<S, N, 1> r = b[j] - upper[j] * b[j + 1];
       b[j].noalias() = inv[j] * r;
     }
   }

@@ -26,7 +26,7 @@ struct ImplicitOptions {
   bool roe_lhs = true;
   Real entropy_fix = 0.1;    ///< roe_lhs: |lambda| >= entropy_fix * spectral radius
   /// Keep each line's block system from the forward half sweep for the backward one (and further
-  /// sweeps) of the same iteration: the same result bit for bit, (2 D - 1) N^2 more doubles per
+  /// sweeps) of the same iteration: the same result bit for bit, (2 D + 1) N^2 more doubles per
   /// cell (2D RANS: 1 kB); 1.16x faster per step of the 2D RANS LCO case (docs/performance.md).
   /// LineGaussSeidel::cache.
   bool cache_lines = false;
@@ -43,6 +43,10 @@ struct ImplicitOptions {
   /// rebuilding. Cheaper ramp iterations; less robust in a violent transient (an impulsive start
   /// from the free stream stalled with it in a test), hence off by default.
   bool lhs_refactor = false;
+  /// With cache_lines: keep the line systems in single precision and run the later sweeps in
+  /// float (LineGaussSeidel::single): half the memory of the kept systems (2D RANS: 0.5 kB per
+  /// cell less); the residual stays double, so the converged state is the same, not the iterates.
+  bool lhs_single = false;
 
   void validate() const {
     require(std::isfinite(cfl) && cfl > 0, "ImplicitOptions: cfl must be > 0, got " + std::to_string(cfl));
@@ -58,6 +62,7 @@ struct ImplicitOptions {
             "ImplicitOptions: entropy_fix must be in (0, 1], got " + std::to_string(entropy_fix));
     require(lhs_every >= 1, "ImplicitOptions: lhs_every must be >= 1, got " + std::to_string(lhs_every));
     require(!lhs_refactor || lhs_every > 1, "ImplicitOptions: lhs_refactor needs lhs_every > 1");
+    require(!lhs_single || cache_lines, "ImplicitOptions: lhs_single keeps the line systems, which needs cache_lines = true");
     require(lhs_every == 1 || cache_lines,
             "ImplicitOptions: lhs_every = " + std::to_string(lhs_every) +
                 " keeps the line factors between iterations, which needs cache_lines = true");
@@ -66,7 +71,7 @@ struct ImplicitOptions {
   /// Whether two option sets build the same left-hand side at the same CFL.
   [[nodiscard]] bool same_lhs(const ImplicitOptions& o) const {
     return roe_lhs == o.roe_lhs && entropy_fix == o.entropy_fix && jacobian_scale == o.jacobian_scale &&
-           line_axis == o.line_axis && cache_lines == o.cache_lines;
+           line_axis == o.line_axis && cache_lines == o.cache_lines && lhs_single == o.lhs_single;
   }
 
   /// CFL of pseudo iteration m (0-based): cfl_start (cfl/cfl_start)^(m/cfl_ramp), then cfl.

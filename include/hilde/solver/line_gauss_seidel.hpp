@@ -119,7 +119,7 @@ class LineGaussSeidel {
   /// Keep each line's system (its block factorisation and the blocks coupling it to the lines
   /// beside it and to the halo) from the first sweep after prepare() for the later sweeps of the
   /// same iteration (the backward half sweep, further sweeps): they then only multiply and
-  /// substitute. The same result bit for bit; (2 D - 1) N^2 more doubles per cell (2D, N = 5:
+  /// substitute. The same result bit for bit; (2 D + 1) N^2 more doubles per cell (2D, N = 5:
   /// 1 kB). The diagonal d, u and the boundary Jacobians must not change until the next prepare().
   bool cache = false;
   /// With cache: also keep every line's raw blocks (lower blocks, diagonal blocks less the
@@ -127,6 +127,12 @@ class LineGaussSeidel {
   /// another d (a new pseudo CFL) without forming a Jacobian or a dissipation block again; 2 N^2
   /// more doubles per cell. Read by prepare().
   bool keep_blocks = false;
+  /// With cache: keep the line systems in single precision (float blocks: half the memory and
+  /// the memory traffic of the kept systems) and run the later sweeps' products and substitutions
+  /// in float; the first sweep after prepare() and the factorisations stay double. The residual the
+  /// caller forms stays double, so a converged state is the same; the iterates differ in the
+  /// 7th digit of dQ. Read by prepare().
+  bool single = false;
 
   /// The face (its index) and the neighbour cell of cell c on `side` of `axis`.
   static std::pair<CellIndex, CellIndex> face_and_neighbour(const CellIndex& c, int axis, bool high) {
@@ -146,6 +152,7 @@ class LineGaussSeidel {
     m_prepared_roe = roe;
     m_cached = false;
     m_keep_blocks = keep_blocks && cache;
+    m_single = single && cache;
     if (!roe) {
       m_blocks.clear();
       m_r = r;
@@ -236,20 +243,15 @@ class LineGaussSeidel {
     for (int a = 0; a < D; ++a) lines *= across[a];
     const bool reuse = cache && m_cached;
     const bool keep = cache && !m_cached;
-    if (reuse && (m_cached_axis != line_axis || m_c_inv.size() != std::size_t(lines * len)))
+    if (reuse && (m_cached_axis != line_axis || kept_cells() != std::size_t(lines * len)))
       throw std::logic_error("LineGaussSeidel::sweep: the kept line systems are of another line axis; prepare() again");
     m_cached_axis = line_axis;
     if (keep) {
       const auto cells = std::size_t(lines * len);
-      m_c_trans.resize(cells * std::size_t(2 * (D - 1)));
-      m_c_upper.resize(cells);
-      m_c_inv.resize(cells);
-      m_c_lw.resize(cells);
-      m_c_lower0.resize(std::size_t(lines));
-      if (m_keep_blocks) {
-        m_c_lower.resize(cells);
-        m_c_base.resize(cells);
-      }
+      with_kept([&](auto& k) {
+        k.resize(cells, std::size_t(lines), std::size_t(2 * (D - 1)), m_keep_blocks);
+      });
+      release_other();
     }
     for (Index k = 0; k < lines; ++k) {
       // line k of the sweep (reversed when backward), its transverse index in row-major order
@@ -262,7 +264,7 @@ class LineGaussSeidel {
       }
       const auto at = std::size_t(line * len);  // the line's first cell in the cache
       if (reuse) {
-        resweep(dq, b, c, line, at, len, line_axis, ghost_jacobian);
+        with_kept([&](auto& k) { resweep(k, dq, b, c, line, at, len, line_axis, ghost_jacobian); });
         continue;
       }
       for (Index j = 0; j < len; ++j) {
@@ -283,7 +285,7 @@ class LineGaussSeidel {
         };
         transverse(dq, c, line_axis, rhs, outside, [&](int slot, int a, bool high) {
           const Block o = off_diagonal(u, geo, gas, c, a, high);
-          if (keep) m_c_trans[(at + js) * std::size_t(2 * (D - 1)) + std::size_t(slot)] = o;
+          if (keep) with_kept([&](auto& k) { k.trans[(at + js) * std::size_t(2 * (D - 1)) + std::size_t(slot)] = k.of(o); });
           return o;
         });
         lower_[js] = off_diagonal(u, geo, gas, c, line_axis, false);
@@ -292,20 +294,24 @@ class LineGaussSeidel {
         if (j == len - 1) outside(line_axis, true, upper_[js]);
         rhs_[js] = rhs;
         if (keep && m_keep_blocks) {
-          m_c_lower[at + js] = lower_[js];
-          m_c_base[at + js] = diag_[js];
-          m_c_base[at + js].diagonal() -= Eigen::Map<const Vec>(d.cell(c));
+          Block base = diag_[js];
+          base.diagonal() -= Eigen::Map<const Vec>(d.cell(c));
+          with_kept([&](auto& k) {
+            k.lower[at + js] = k.of(lower_[js]);
+            k.base[at + js] = k.of(base);
+          });
         }
       }
       thomas_.solve(lower_, diag_, upper_, rhs_);
-      if (keep) {
-        m_c_lower0[std::size_t(line)] = lower_[0];
-        for (std::size_t j = 0; j < std::size_t(len); ++j) {
-          m_c_upper[at + j] = upper_[j];
-          m_c_inv[at + j] = thomas_.inverse_of_row(j);
-          m_c_lw[at + j] = thomas_.multiplier_of_row(j);
-        }
-      }
+      if (keep)
+        with_kept([&](auto& k) {
+          k.lower0[std::size_t(line)] = k.of(lower_[0]);
+          for (std::size_t j = 0; j < std::size_t(len); ++j) {
+            k.upper[at + j] = k.of(upper_[j]);
+            k.inv[at + j] = k.of(thomas_.inverse_of_row(j));
+            k.lw[at + j] = k.of(thomas_.multiplier_of_row(j));
+          }
+        });
       for (Index j = 0; j < len; ++j) {
         c[line_axis] = j;
         Eigen::Map<Vec>(dq.cell(c)) = rhs_[std::size_t(j)];
@@ -327,7 +333,7 @@ class LineGaussSeidel {
     across[line_axis] = 1;
     Index lines = 1;
     for (int a = 0; a < D; ++a) lines *= across[a];
-    if (m_c_base.size() != std::size_t(lines * len))
+    if (kept_cells() != std::size_t(lines * len))
       throw std::logic_error("LineGaussSeidel::refactor: the kept blocks are of another block");
     lower_.resize(std::size_t(len));
     diag_.resize(std::size_t(len));
@@ -340,19 +346,21 @@ class LineGaussSeidel {
         rem /= across[a];
       }
       const auto at = std::size_t(line * len);
-      for (Index j = 0; j < len; ++j) {
-        c[line_axis] = j;
-        const auto js = std::size_t(j);
-        diag_[js] = m_c_base[at + js];
-        diag_[js].diagonal() += Eigen::Map<const Vec>(d.cell(c));
-        lower_[js] = m_c_lower[at + js];
-        upper_[js] = m_c_upper[at + js];
-      }
-      thomas_.factor(lower_, diag_, upper_);
-      for (std::size_t j = 0; j < std::size_t(len); ++j) {
-        m_c_inv[at + j] = thomas_.inverse_of_row(j);
-        m_c_lw[at + j] = thomas_.multiplier_of_row(j);
-      }
+      with_kept([&](auto& k) {
+        for (Index j = 0; j < len; ++j) {
+          c[line_axis] = j;
+          const auto js = std::size_t(j);
+          diag_[js] = k.base[at + js].template cast<Real>();
+          diag_[js].diagonal() += Eigen::Map<const Vec>(d.cell(c));
+          lower_[js] = k.lower[at + js].template cast<Real>();
+          upper_[js] = k.upper[at + js].template cast<Real>();
+        }
+        thomas_.factor(lower_, diag_, upper_);
+        for (std::size_t j = 0; j < std::size_t(len); ++j) {
+          k.inv[at + j] = k.of(thomas_.inverse_of_row(j));
+          k.lw[at + j] = k.of(thomas_.multiplier_of_row(j));
+        }
+      });
     }
   }
 
@@ -360,59 +368,101 @@ class LineGaussSeidel {
   /// The neighbours of cell c across the faces of every axis but the line's, in a fixed order
   /// (slot 0, 1, ...): `block(slot, axis, high)` gives the neighbour's block O_f; an interior
   /// neighbour's latest dQ is taken off rhs, one beyond the block goes to outside(axis, high, O_f).
-  template <class Outside, class BlockOf>
-  static void transverse(const BlockField<D>& dq, const CellIndex& c, int line_axis, Vec& rhs, Outside& outside,
+  template <class V, class Outside, class BlockOf>
+  static void transverse(const BlockField<D>& dq, const CellIndex& c, int line_axis, V& rhs, Outside& outside,
                          BlockOf&& block) {
     const CellIndex n = dq.cells();
     int slot = 0;
     for (int a = 0; a < D; ++a) {
       if (a == line_axis) continue;
       for (bool high : {false, true}) {
-        const Block& o = block(slot++, a, high);
+        const auto& o = block(slot++, a, high);
         if ((high && c[a] == n[a] - 1) || (!high && c[a] == 0)) {
           outside(a, high, o);
         } else {
           CellIndex nb = c;
           nb[a] += high ? 1 : -1;
-          rhs -= o * Eigen::Map<const Vec>(dq.cell(nb));
+          rhs -= o * Eigen::Map<const Vec>(dq.cell(nb)).template cast<typename V::Scalar>();
         }
       }
     }
   }
 
-  /// A line of a later sweep with the kept system: the right-hand side from b and the latest dQ
-  /// of the neighbours (the same products in the same order as the first sweep), then the
-  /// substitution with the kept factors.
-  template <class GhostJacobian>
-  void resweep(BlockField<D>& dq, const BlockField<D>& b, CellIndex c, Index line, std::size_t at, Index len,
+  /// A line of a later sweep with the kept system k (double or float): the right-hand side from b
+  /// and the latest dQ of the neighbours (the same products in the same order as the first sweep),
+  /// then the substitution with the kept factors.
+  template <class Kept, class GhostJacobian>
+  void resweep(Kept& k, BlockField<D>& dq, const BlockField<D>& b, CellIndex c, Index line, std::size_t at, Index len,
                int line_axis, GhostJacobian& ghost_jacobian) {
+    using S = typename Kept::Scalar;
+    using VecS = Eigen::Matrix<S, N, 1>;
+    using BlockS = Eigen::Matrix<S, N, N>;
+    k.rhs.resize(std::size_t(len));
     for (Index j = 0; j < len; ++j) {
       c[line_axis] = j;
       const auto js = std::size_t(j);
-      Vec rhs = Eigen::Map<const Vec>(b.cell(c));
-      auto outside = [&](int a, bool high, const Block& o) {
+      VecS rhs = Eigen::Map<const Vec>(b.cell(c)).template cast<S>();
+      auto outside = [&](int a, bool high, const BlockS& o) {
         if (ghost_jacobian(c, a, high) == nullptr) {  // a physical ghost was folded into the diagonal
           CellIndex nb = c;
           nb[a] += high ? 1 : -1;
-          rhs -= o * Eigen::Map<const Vec>(dq.cell(nb));
+          rhs -= o * Eigen::Map<const Vec>(dq.cell(nb)).template cast<S>();
         }
       };
-      transverse(dq, c, line_axis, rhs, outside, [&](int slot, int, bool) -> const Block& {
-        return m_c_trans[(at + js) * std::size_t(2 * (D - 1)) + std::size_t(slot)];
+      transverse(dq, c, line_axis, rhs, outside, [&](int slot, int, bool) -> const BlockS& {
+        return k.trans[(at + js) * std::size_t(2 * (D - 1)) + std::size_t(slot)];
       });
-      if (j == 0) outside(line_axis, false, m_c_lower0[std::size_t(line)]);
-      if (j == len - 1) outside(line_axis, true, m_c_upper[at + js]);
-      rhs_[js] = rhs;
+      if (j == 0) outside(line_axis, false, k.lower0[std::size_t(line)]);
+      if (j == len - 1) outside(line_axis, true, k.upper[at + js]);
+      k.rhs[js] = rhs;
     }
     const auto l = std::size_t(len);
-    BlockTridiagonal<N>::substitute(std::span<const Block>(m_c_inv.data() + at, l),
-                                    std::span<const Block>(m_c_lw.data() + at, l),
-                                    std::span<const Block>(m_c_upper.data() + at, l), std::span<Vec>(rhs_.data(), l));
+    BlockTridiagonal<N>::template substitute_as<S>(std::span<const BlockS>(k.inv.data() + at, l),
+                                                   std::span<const BlockS>(k.lw.data() + at, l),
+                                                   std::span<const BlockS>(k.upper.data() + at, l),
+                                                   std::span<VecS>(k.rhs.data(), l));
     for (Index j = 0; j < len; ++j) {
       c[line_axis] = j;
-      Eigen::Map<Vec>(dq.cell(c)) = rhs_[std::size_t(j)];
+      Eigen::Map<Vec>(dq.cell(c)) = k.rhs[std::size_t(j)].template cast<Real>();
     }
   }
+
+  /// The kept line systems (cache) in scalar S: per cell the transverse neighbour blocks, the
+  /// upper block, the factors (inverse, multiplier); per line its first lower block (the halo
+  /// coupling at the low end); with keep_blocks the raw lower blocks and the diagonal blocks less d.
+  template <class S>
+  struct Kept {
+    using Scalar = S;
+    using BlockS = Eigen::Matrix<S, N, N>;
+    std::vector<BlockS> trans, upper, inv, lw, lower0, lower, base;
+    std::vector<Eigen::Matrix<S, N, 1>> rhs;  // scratch of resweep()
+    void resize(std::size_t cells, std::size_t lines, std::size_t slots, bool blocks) {
+      trans.resize(cells * slots);
+      upper.resize(cells);
+      inv.resize(cells);
+      lw.resize(cells);
+      lower0.resize(lines);
+      lower.resize(blocks ? cells : 0);
+      base.resize(blocks ? cells : 0);
+    }
+    void release() { *this = Kept{}; }
+    [[nodiscard]] static BlockS of(const Block& m) { return m.template cast<S>(); }
+  };
+  /// Calls f with the kept systems of the precision chosen at prepare().
+  template <class F>
+  void with_kept(F&& f) {
+    if (m_single)
+      f(m_kf);
+    else
+      f(m_kd);
+  }
+  void release_other() {
+    if (m_single)
+      m_kd.release();
+    else
+      m_kf.release();
+  }
+  [[nodiscard]] std::size_t kept_cells() const { return m_single ? m_kf.inv.size() : m_kd.inv.size(); }
 
   std::vector<Block> lower_, diag_, upper_;
   std::vector<Vec> rhs_;
@@ -420,13 +470,11 @@ class LineGaussSeidel {
   bool m_prepared_roe = false;
   FaceValues<D, Block> m_blocks;  ///< R_f = r_f I + |A|_f (Roe-type)
   FaceScalars<D> m_r;             ///< r_f (Rusanov-type: R_f = r_f I)
-  // the kept line systems (cache): per cell the transverse neighbour blocks, the upper block, the
-  // factors; per line its first lower block (the halo coupling at the low end)
   bool m_cached = false;
   int m_cached_axis = -1;
-  std::vector<Block> m_c_trans, m_c_upper, m_c_inv, m_c_lw, m_c_lower0;
-  bool m_keep_blocks = false;
-  std::vector<Block> m_c_lower, m_c_base;  ///< keep_blocks: raw lower blocks, diagonal blocks less d
+  bool m_keep_blocks = false, m_single = false;
+  Kept<Real> m_kd;   ///< the kept line systems in double
+  Kept<float> m_kf;  ///< ... in float (single)
 };
 
 }  // namespace hilde::solver

@@ -420,6 +420,7 @@ class MultiBlockSolver {
         w.lgs[ls].delta = io.entropy_fix;
         w.lgs[ls].cache = io.cache_lines;
         w.lgs[ls].keep_blocks = io.lhs_refactor;
+        w.lgs[ls].single = io.lhs_single;
         if constexpr (P::viscous) add_viscous_face_radii(geo, m_u[ls], m_gas, m_physics, m_viscous, ls, r);
         w.lgs[ls].prepare(m_u[ls], geo, r, m_gas);  // the faces' dissipation blocks, once for all sweeps
       }

@@ -263,6 +263,11 @@ TEST_CASE("implicit and dual-time options are validated", "[implicit]") {
   io.lhs_every = 1;
   io.lhs_refactor = true;
   CHECK_THROWS_WITH(io.validate(), Catch::Contains("lhs_refactor needs lhs_every > 1"));
+  io = {};
+  io.lhs_single = true;
+  CHECK_THROWS_WITH(io.validate(), Catch::Contains("lhs_single keeps the line systems, which needs cache_lines"));
+  io.cache_lines = true;
+  CHECK_NOTHROW(io.validate());
 }
 
 TEST_CASE("kept line systems (cache) give the same sweeps bit for bit", "[implicit]") {
@@ -320,6 +325,72 @@ TEST_CASE("kept line systems (cache) give the same sweeps bit for bit", "[implic
       // the kept systems belong to one line axis
       CHECK_THROWS_AS(kept.sweep(u, geo, gas, d, b, dq3, 1 - line_axis, true, ghost_jacobian), std::logic_error);
     }
+}
+
+TEST_CASE("kept line systems in single precision: the sweeps of the double ones to float round-off", "[implicit]") {
+  // LineGaussSeidel::single keeps the systems as float and runs the later sweeps in float: their dQ
+  // agree with the double sweeps to float round-off (not bit for bit), refactored ones too
+  using G = gas::IdealGas<2, 1>;
+  constexpr int N = G::n_vars;
+  using Block = Eigen::Matrix<Real, N, N>;
+  const G gas;
+  const Index ni = 6, nj = 5;
+  const mesh::CurvilinearGeometry<2> geo(curved_block(ni, nj, 0.04, 2, 0.06));
+  testing::RandomStates<2, 1> rs(13, 0.7);
+  solver::BlockField<2> u({ni, nj}, 3, N), d({ni, nj}, 0, N), d2({ni, nj}, 0, N), b({ni, nj}, 0, N);
+  fill_random_states(u, gas, rs);
+  solver::for_each_cell<2>({ni, nj}, [&](const std::array<Index, 2>& c) {
+    for (int v = 0; v < N; ++v) {
+      d.cell(c)[v] = geo.volume(c) * 20.0;
+      d2.cell(c)[v] = geo.volume(c) * (2.0 + 0.1 * v);
+      b.cell(c)[v] = rs.uniform(-1, 1);
+    }
+  });
+  solver::FaceScalars<2> r({ni, nj});
+  solver::add_inviscid_face_radii<2>(u, geo, gas, 1.0, r);
+  Block refl = Block::Identity();
+  refl(2, 2) = -1;
+  auto ghost_jacobian = [&](const std::array<Index, 2>&, int a, bool) -> const Block* {
+    return a == 0 ? &refl : nullptr;
+  };
+  for (bool roe : {false, true})
+    for (int line_axis : {0, 1})
+      for (bool refactored : {false, true}) {
+        solver::LineGaussSeidel<2, G> dbl, sgl;
+        dbl.roe = sgl.roe = roe;
+        dbl.cache = sgl.cache = true;
+        dbl.keep_blocks = sgl.keep_blocks = refactored;
+        sgl.single = true;
+        dbl.prepare(u, geo, r, gas);
+        sgl.prepare(u, geo, r, gas);
+        solver::BlockField<2> dq1({ni, nj}, 3, N), dq2({ni, nj}, 3, N);
+        std::fill(dq1.raw(), dq1.raw() + dq1.size(), 0.0);
+        std::fill(dq2.raw(), dq2.raw() + dq2.size(), 0.0);
+        Real worst = 0, scale = 0;
+        for (int sweep = 0; sweep < 4; ++sweep) {
+          for (Index i = 0; i < ni; ++i)
+            for (Index j : {Index(-1), nj})
+              for (int v = 0; v < N; ++v) dq1.cell({i, j})[v] = rs.uniform(-0.1, 0.1);
+          std::copy(dq1.raw(), dq1.raw() + dq1.size(), dq2.raw());
+          const bool forward = sweep % 2 == 0;
+          const auto& dd = refactored && sweep > 0 ? d2 : d;  // (the later sweeps substitute only)
+          dbl.sweep(u, geo, gas, dd, b, dq1, line_axis, forward, ghost_jacobian);
+          sgl.sweep(u, geo, gas, dd, b, dq2, line_axis, forward, ghost_jacobian);
+          if (refactored && sweep == 0) {  // a new diagonal from the kept blocks
+            dbl.refactor(d2, line_axis);
+            sgl.refactor(d2, line_axis);
+          }
+          for (std::size_t k = 0; k < dq1.size(); ++k) {
+            worst = std::max(worst, std::abs(dq1.raw()[k] - dq2.raw()[k]));
+            scale = std::max(scale, std::abs(dq1.raw()[k]));
+          }
+        }
+        INFO((roe ? "Roe-type" : "Rusanov-type") << ", line axis " << line_axis << (refactored ? ", refactored" : "")
+                                                 << ": largest difference " << worst << " of " << scale);
+        CHECK(scale > 1e-3);
+        CHECK(worst > 0);               // float sweeps: not the double ones
+        CHECK(worst < 1e-5 * scale);    // but within float round-off of them
+      }
 }
 
 TEST_CASE("refactor() with kept blocks equals a new sweep for another diagonal", "[implicit]") {
