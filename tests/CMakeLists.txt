@@ -37,6 +37,11 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_grid_convergence.py
                    ${PROJECT_SOURCE_DIR}/examples/steady_airfoil/grid_convergence.py)
   set_tests_properties(unit:grid_convergence_script PROPERTIES LABELS unit TIMEOUT 60)
+  # examples/lco2d/amplitude_map.py with a stand-in for lco2d of known growth law (tests/scripts/)
+  add_test(NAME unit:amplitude_map_script
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_amplitude_map.py
+                   ${PROJECT_SOURCE_DIR}/examples/lco2d/amplitude_map.py)
+  set_tests_properties(unit:amplitude_map_script PROPERTIES LABELS unit TIMEOUT 120)
 endif()
 
 file(GLOB HILDE_CONVERGENCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/convergence/*.cpp)
