@@ -106,6 +106,20 @@ using RansSolverRoe = solver::MultiBlockSolver<2, reconstruction::Weno5, flux::R
 /// cfg.stall_iterations iterations" (docs/cases.md, solver.stall_iterations).
 inline constexpr Real stall_improvement = 0.99;
 
+/// The implicit pseudo iteration of a case: its [solver] keys, with the CFL ramp of the steady
+/// iterations or of every dual-time step (unsteady.cfl_ramp).
+inline solver::ImplicitOptions implicit_options(const SteadyAirfoilConfig& cfg, Index cfl_ramp) {
+  solver::ImplicitOptions io;
+  io.cfl = cfg.cfl;
+  io.cfl_start = cfg.cfl_start;
+  io.cfl_ramp = cfl_ramp;
+  io.sweeps = cfg.sweeps;
+  io.roe_lhs = cfg.roe_lhs;
+  io.cache_lines = cfg.cache_lines;
+  io.lhs_every = cfg.lhs_every;
+  return io;
+}
+
 /// The force oscillation of the dual-time phase over its second half (the first carries the
 /// start-up transient), into r.shedding.
 inline void analyse_shedding(SteadyAirfoilResult& r, const AirfoilProblem& pb) {
@@ -205,6 +219,7 @@ AirfoilSolution solve_with(const AirfoilProblem& pb, const SteadyAirfoilConfig& 
     hooks.progress(p);
   };
 
+  const solver::ImplicitOptions steady_io = implicit_options(cfg, cfg.cfl_ramp);
   for (Index it = 0; it < cfg.max_iterations; ++it) {
     if (hooks.stop != nullptr && *hooks.stop != 0) {
       r.stop = StopReason::interrupted;
@@ -214,15 +229,7 @@ AirfoilSolution solve_with(const AirfoilProblem& pb, const SteadyAirfoilConfig& 
     Real res = 0;
     try {
       if (cfg.implicit) {
-        solver::ImplicitOptions io;
-        io.cfl = cfg.cfl;
-        io.cfl_start = cfg.cfl_start;
-        io.cfl_ramp = cfg.cfl_ramp;
-        io.sweeps = cfg.sweeps;
-        io.roe_lhs = cfg.roe_lhs;
-        io.cache_lines = cfg.cache_lines;
-        io.lhs_every = cfg.lhs_every;
-        res = s.implicit_pseudo_step(io).l2;
+        res = s.implicit_pseudo_step(steady_io).l2;
       } else {
         res = s.pseudo_step();
       }
@@ -275,14 +282,7 @@ AirfoilSolution solve_with(const AirfoilProblem& pb, const SteadyAirfoilConfig& 
     dto.dt = cfg.unsteady_dt;
     dto.max_inner = cfg.unsteady_max_inner;
     dto.l2_drop_orders = cfg.unsteady_drop_orders;
-    solver::ImplicitOptions io;
-    io.cfl = cfg.cfl;
-    io.cfl_start = cfg.cfl_start;  // the pseudo CFL ramps within every physical step
-    io.cfl_ramp = cfg.unsteady_cfl_ramp;
-    io.sweeps = cfg.sweeps;
-    io.roe_lhs = cfg.roe_lhs;
-    io.cache_lines = cfg.cache_lines;
-    io.lhs_every = cfg.lhs_every;
+    const solver::ImplicitOptions io = implicit_options(cfg, cfg.unsteady_cfl_ramp);  // ramped within every step
     const auto tu = clock::now();
     s.start_physical_time();
     Index total = 0;
