@@ -21,6 +21,7 @@
 
 #include "hilde/mesh/extrude.hpp"
 #include "lco2d/lco2d.hpp"
+#include "lco2d/lib/lco2d_output.hpp"
 #include "lco3d/lib/solver3d.hpp"
 #include "steady_airfoil/lib/run_airfoil_impl.hpp"
 #include "support/bench_support.hpp"
@@ -53,12 +54,8 @@ examples::SteadyAirfoilConfig section(int dim) {
 enum class Lhs { kept, refactor, single };
 
 solver::ImplicitOptions inner_options(Lhs v) {
-  solver::ImplicitOptions io;
-  io.cfl = 1000;
-  io.cfl_start = 1;
-  io.cfl_ramp = 6;
-  io.cache_lines = true;
-  io.lhs_every = 100;
+  // lco2d's defaults: CFL 1000 after a 6-iteration ramp from 1, kept line systems, lhs_every 100
+  solver::ImplicitOptions io = examples::lco2d_detail::implicit_options(examples::default_lco2d_config());
   io.lhs_refactor = v != Lhs::kept;
   io.lhs_single = v == Lhs::single;
   return io;

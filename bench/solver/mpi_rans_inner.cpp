@@ -20,6 +20,7 @@
 
 #include "hilde/parallel/mpi_communicator.hpp"
 #include "lco2d/lco2d.hpp"
+#include "lco2d/lib/lco2d_output.hpp"
 #include "steady_airfoil/lib/run_airfoil_impl.hpp"
 
 namespace {
@@ -31,18 +32,6 @@ using Solver = solver::MultiBlockSolver<2, reconstruction::Weno5, flux::LowDiffu
 double median(std::vector<double> x) {
   std::sort(x.begin(), x.end());
   return x[x.size() / 2];
-}
-
-solver::ImplicitOptions inner_options() {
-  solver::ImplicitOptions io;
-  io.cfl = 1000;
-  io.cfl_start = 1;
-  io.cfl_ramp = 6;
-  io.cache_lines = true;
-  io.lhs_every = 100;
-  io.lhs_refactor = true;
-  io.lhs_single = true;
-  return io;
 }
 }  // namespace
 
@@ -72,7 +61,8 @@ int main(int argc, char* argv[]) {
   so.cache_lines = true;
   so.lhs_single = true;
   for (int it = 0; it < 100; ++it) (void)s.implicit_pseudo_step(so);
-  const solver::ImplicitOptions io = inner_options();
+  // the README main case's inner settings
+  const solver::ImplicitOptions io = examples::lco2d_detail::implicit_options(examples::main_lco2d_config());
   solver::DualTimeOptions dto;
   dto.dt = 0.04;
   dto.max_inner = 10;

@@ -31,7 +31,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sweep import absolutise_paths, parse_list, set_key, toml_value  # noqa: E402
+from sweep import absolutise_paths, check_common, parse_list, set_key, toml_value  # noqa: E402
 
 
 def growth(cycles_csv, skip):
@@ -131,13 +131,7 @@ def main():
     ap.add_argument("--out", default="map_out", help="output folder")
     ap.add_argument("--set", action="append", default=[], help="override section.key=value (repeatable)")
     args = ap.parse_args()
-    if not os.path.exists(args.lco2d):
-        sys.exit(f"amplitude_map.py: no lco2d executable at {args.lco2d}")
-    if not os.path.exists(args.base):
-        sys.exit(f"amplitude_map.py: no base case {args.base}")
-    for item in args.set:
-        if "=" not in item or "." not in item.split("=", 1)[0]:
-            sys.exit(f"amplitude_map.py: --set expects section.key=value, got '{item}'")
+    check_common(args, "amplitude_map.py")
     alpha0s = parse_list(args.alpha0)
     hs = sorted(set(parse_list(args.initial_h)))
     if not hs or min(hs) <= 0:

@@ -73,6 +73,17 @@ def absolutise_paths(lines, base_dir):
     return out
 
 
+def check_common(args, who):
+    """Exits with a message when the lco2d executable or the base case is missing or a --set is malformed."""
+    if not os.path.exists(args.lco2d):
+        sys.exit(f"{who}: no lco2d executable at {args.lco2d}")
+    if not os.path.exists(args.base):
+        sys.exit(f"{who}: no base case {args.base}")
+    for item in args.set:
+        if "=" not in item or "." not in item.split("=", 1)[0]:
+            sys.exit(f"{who}: --set expects section.key=value, got '{item}'")
+
+
 def run_one(args, alpha0, aoa):
     name = f"a0_{alpha0:+.4f}_aoa_{aoa:+.4f}".replace("+", "p").replace("-", "m")
     folder = os.path.join(args.out, name)
@@ -116,13 +127,7 @@ def main():
     ap.add_argument("--out", default="sweep_out", help="output folder")
     ap.add_argument("--set", action="append", default=[], help="override section.key=value (repeatable)")
     args = ap.parse_args()
-    if not os.path.exists(args.lco2d):
-        sys.exit(f"sweep.py: no lco2d executable at {args.lco2d}")
-    if not os.path.exists(args.base):
-        sys.exit(f"sweep.py: no base case {args.base}")
-    for item in args.set:
-        if "=" not in item or "." not in item.split("=", 1)[0]:
-            sys.exit(f"sweep.py: --set expects section.key=value, got '{item}'")
+    check_common(args, "sweep.py")
     os.makedirs(args.out, exist_ok=True)
     grid = [(a0, aoa) for a0 in parse_list(args.alpha0) for aoa in parse_list(args.aoa)]
     results = []

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -74,6 +75,45 @@ void check_jacobian(unsigned seed) {
   INFO("largest relative difference to central differences: " << worst);
   CHECK(worst < 1e-7);
 }
+/// A 6 x 5 curved block with random states, the caller's diagonals d (V 20) and d2 (V (2 + 0.1 v),
+/// another pseudo CFL), a random right-hand side b, the inviscid face radii, and boundary Jacobians:
+/// physical sides (folded, a reflection) on the i sides, halo sides (dq read from the ghosts) on the j
+/// sides. The kept-line-system tests sweep it.
+struct LineSystemCase {
+  using G = gas::IdealGas<2, 1>;
+  static constexpr int N = G::n_vars;
+  using Block = Eigen::Matrix<Real, N, N>;
+  static constexpr Index ni = 6, nj = 5;
+  G gas;
+  mesh::CurvilinearGeometry<2> geo{curved_block(ni, nj, 0.04, 2, 0.06)};
+  testing::RandomStates<2, 1> rs;
+  solver::BlockField<2> u{{ni, nj}, 3, N}, d{{ni, nj}, 0, N}, d2{{ni, nj}, 0, N}, b{{ni, nj}, 0, N};
+  solver::FaceScalars<2> r{{ni, nj}};
+  Block refl = Block::Identity();
+  explicit LineSystemCase(unsigned seed) : rs(seed, 0.7) {
+    fill_random_states(u, gas, rs);
+    solver::for_each_cell<2>({ni, nj}, [&](const std::array<Index, 2>& c) {
+      for (int v = 0; v < N; ++v) {
+        d.cell(c)[v] = geo.volume(c) * 20.0;
+        d2.cell(c)[v] = geo.volume(c) * (2.0 + 0.1 * v);
+        b.cell(c)[v] = rs.uniform(-1, 1);
+      }
+    });
+    solver::add_inviscid_face_radii<2>(u, geo, gas, 1.0, r);
+    refl(2, 2) = -1;
+  }
+  [[nodiscard]] auto ghost_jacobian() const {
+    return [this](const std::array<Index, 2>&, int a, bool) -> const Block* { return a == 0 ? &refl : nullptr; };
+  }
+  /// New random halo values of dq1 on the j sides, copied with the rest of dq1 into dq2.
+  void new_halo(solver::BlockField<2>& dq1, solver::BlockField<2>& dq2) {
+    for (Index i = 0; i < ni; ++i)
+      for (Index j : {Index(-1), nj})
+        for (int v = 0; v < N; ++v) dq1.cell({i, j})[v] = rs.uniform(-0.1, 0.1);
+    std::copy(dq1.raw(), dq1.raw() + dq1.size(), dq2.raw());
+  }
+};
+
 }  // namespace
 
 TEST_CASE("inviscid flux Jacobian equals the derivative of the exact flux", "[implicit][flux]") {
@@ -271,88 +311,47 @@ TEST_CASE("implicit and dual-time options are validated", "[implicit]") {
 }
 
 TEST_CASE("kept line systems (cache) give the same sweeps bit for bit", "[implicit]") {
-  using G = gas::IdealGas<2, 1>;
-  constexpr int N = G::n_vars;
-  using Block = Eigen::Matrix<Real, N, N>;
-  const G gas;
-  const Index ni = 6, nj = 5;
-  const mesh::CurvilinearGeometry<2> geo(curved_block(ni, nj, 0.04, 2, 0.06));
-  testing::RandomStates<2, 1> rs(11, 0.7);
-  solver::BlockField<2> u({ni, nj}, 3, N), d({ni, nj}, 0, N), b({ni, nj}, 0, N);
-  fill_random_states(u, gas, rs);
-  solver::for_each_cell<2>({ni, nj}, [&](const std::array<Index, 2>& c) {
-    for (int v = 0; v < N; ++v) {
-      d.cell(c)[v] = geo.volume(c) * 20.0;
-      b.cell(c)[v] = rs.uniform(-1, 1);
-    }
-  });
-  solver::FaceScalars<2> r({ni, nj});
-  solver::add_inviscid_face_radii<2>(u, geo, gas, 1.0, r);
-  // physical boundaries (folded) on the i sides, halo sides (dq read from the ghosts) on the j sides
-  Block refl = Block::Identity();
-  refl(2, 2) = -1;
-  auto ghost_jacobian = [&](const std::array<Index, 2>&, int a, bool) -> const Block* {
-    return a == 0 ? &refl : nullptr;
-  };
+  using G = LineSystemCase::G;
+  constexpr int N = LineSystemCase::N;
+  LineSystemCase k(11);
+  const auto ghost_jacobian = k.ghost_jacobian();
   for (bool roe : {false, true})
     for (int line_axis : {0, 1}) {
       solver::LineGaussSeidel<2, G> plain, kept;
       plain.roe = kept.roe = roe;
       kept.cache = true;
-      plain.prepare(u, geo, r, gas);
-      kept.prepare(u, geo, r, gas);
-      solver::BlockField<2> dq1({ni, nj}, 3, N), dq2({ni, nj}, 3, N);
+      plain.prepare(k.u, k.geo, k.r, k.gas);
+      kept.prepare(k.u, k.geo, k.r, k.gas);
+      solver::BlockField<2> dq1({k.ni, k.nj}, 3, N), dq2({k.ni, k.nj}, 3, N);
       std::fill(dq1.raw(), dq1.raw() + dq1.size(), 0.0);
       for (int sweep = 0; sweep < 4; ++sweep) {
-        // a new halo before every half sweep, the same for both
-        for (Index i = 0; i < ni; ++i)
-          for (Index j : {Index(-1), nj})
-            for (int v = 0; v < N; ++v) dq1.cell({i, j})[v] = rs.uniform(-0.1, 0.1);
-        std::copy(dq1.raw(), dq1.raw() + dq1.size(), dq2.raw());
+        k.new_halo(dq1, dq2);  // a new halo before every half sweep, the same for both
         const bool forward = sweep % 2 == 0;
-        plain.sweep(u, geo, gas, d, b, dq1, line_axis, forward, ghost_jacobian);
-        kept.sweep(u, geo, gas, d, b, dq2, line_axis, forward, ghost_jacobian);
+        plain.sweep(k.u, k.geo, k.gas, k.d, k.b, dq1, line_axis, forward, ghost_jacobian);
+        kept.sweep(k.u, k.geo, k.gas, k.d, k.b, dq2, line_axis, forward, ghost_jacobian);
         INFO((roe ? "Roe-type" : "Rusanov-type") << ", line axis " << line_axis << ", half sweep " << sweep);
         REQUIRE(std::equal(dq1.raw(), dq1.raw() + dq1.size(), dq2.raw()));
       }
       // a different right-hand side in a later sweep is taken (only the matrix is kept)
-      solver::BlockField<2> b2 = b;
+      solver::BlockField<2> b2 = k.b;
       b2.cell({1, 1})[0] += 1;
       solver::BlockField<2> dq3 = dq2;
-      plain.sweep(u, geo, gas, d, b2, dq1, line_axis, true, ghost_jacobian);
-      kept.sweep(u, geo, gas, d, b2, dq3, line_axis, true, ghost_jacobian);
+      plain.sweep(k.u, k.geo, k.gas, k.d, b2, dq1, line_axis, true, ghost_jacobian);
+      kept.sweep(k.u, k.geo, k.gas, k.d, b2, dq3, line_axis, true, ghost_jacobian);
       CHECK(std::equal(dq1.raw(), dq1.raw() + dq1.size(), dq3.raw()));
       // the kept systems belong to one line axis
-      CHECK_THROWS_AS(kept.sweep(u, geo, gas, d, b, dq3, 1 - line_axis, true, ghost_jacobian), std::logic_error);
+      CHECK_THROWS_AS(kept.sweep(k.u, k.geo, k.gas, k.d, k.b, dq3, 1 - line_axis, true, ghost_jacobian),
+                      std::logic_error);
     }
 }
 
 TEST_CASE("kept line systems in single precision: the sweeps of the double ones to float round-off", "[implicit]") {
   // LineGaussSeidel::single keeps the systems as float and runs the later sweeps in float: their dQ
   // agree with the double sweeps to float round-off (not bit for bit), refactored ones too
-  using G = gas::IdealGas<2, 1>;
-  constexpr int N = G::n_vars;
-  using Block = Eigen::Matrix<Real, N, N>;
-  const G gas;
-  const Index ni = 6, nj = 5;
-  const mesh::CurvilinearGeometry<2> geo(curved_block(ni, nj, 0.04, 2, 0.06));
-  testing::RandomStates<2, 1> rs(13, 0.7);
-  solver::BlockField<2> u({ni, nj}, 3, N), d({ni, nj}, 0, N), d2({ni, nj}, 0, N), b({ni, nj}, 0, N);
-  fill_random_states(u, gas, rs);
-  solver::for_each_cell<2>({ni, nj}, [&](const std::array<Index, 2>& c) {
-    for (int v = 0; v < N; ++v) {
-      d.cell(c)[v] = geo.volume(c) * 20.0;
-      d2.cell(c)[v] = geo.volume(c) * (2.0 + 0.1 * v);
-      b.cell(c)[v] = rs.uniform(-1, 1);
-    }
-  });
-  solver::FaceScalars<2> r({ni, nj});
-  solver::add_inviscid_face_radii<2>(u, geo, gas, 1.0, r);
-  Block refl = Block::Identity();
-  refl(2, 2) = -1;
-  auto ghost_jacobian = [&](const std::array<Index, 2>&, int a, bool) -> const Block* {
-    return a == 0 ? &refl : nullptr;
-  };
+  using G = LineSystemCase::G;
+  constexpr int N = LineSystemCase::N;
+  LineSystemCase k(13);
+  const auto ghost_jacobian = k.ghost_jacobian();
   for (bool roe : {false, true})
     for (int line_axis : {0, 1})
       for (bool refactored : {false, true}) {
@@ -361,35 +360,31 @@ TEST_CASE("kept line systems in single precision: the sweeps of the double ones 
         dbl.cache = sgl.cache = true;
         dbl.keep_blocks = sgl.keep_blocks = refactored;
         sgl.single = true;
-        dbl.prepare(u, geo, r, gas);
-        sgl.prepare(u, geo, r, gas);
-        solver::BlockField<2> dq1({ni, nj}, 3, N), dq2({ni, nj}, 3, N);
+        dbl.prepare(k.u, k.geo, k.r, k.gas);
+        sgl.prepare(k.u, k.geo, k.r, k.gas);
+        solver::BlockField<2> dq1({k.ni, k.nj}, 3, N), dq2({k.ni, k.nj}, 3, N);
         std::fill(dq1.raw(), dq1.raw() + dq1.size(), 0.0);
-        std::fill(dq2.raw(), dq2.raw() + dq2.size(), 0.0);
         Real worst = 0, scale = 0;
         for (int sweep = 0; sweep < 4; ++sweep) {
-          for (Index i = 0; i < ni; ++i)
-            for (Index j : {Index(-1), nj})
-              for (int v = 0; v < N; ++v) dq1.cell({i, j})[v] = rs.uniform(-0.1, 0.1);
-          std::copy(dq1.raw(), dq1.raw() + dq1.size(), dq2.raw());
+          k.new_halo(dq1, dq2);
           const bool forward = sweep % 2 == 0;
-          const auto& dd = refactored && sweep > 0 ? d2 : d;  // (the later sweeps substitute only)
-          dbl.sweep(u, geo, gas, dd, b, dq1, line_axis, forward, ghost_jacobian);
-          sgl.sweep(u, geo, gas, dd, b, dq2, line_axis, forward, ghost_jacobian);
+          const auto& dd = refactored && sweep > 0 ? k.d2 : k.d;  // (the later sweeps substitute only)
+          dbl.sweep(k.u, k.geo, k.gas, dd, k.b, dq1, line_axis, forward, ghost_jacobian);
+          sgl.sweep(k.u, k.geo, k.gas, dd, k.b, dq2, line_axis, forward, ghost_jacobian);
           if (refactored && sweep == 0) {  // a new diagonal from the kept blocks
-            dbl.refactor(d2, line_axis);
-            sgl.refactor(d2, line_axis);
+            dbl.refactor(k.d2, line_axis);
+            sgl.refactor(k.d2, line_axis);
           }
-          for (std::size_t k = 0; k < dq1.size(); ++k) {
-            worst = std::max(worst, std::abs(dq1.raw()[k] - dq2.raw()[k]));
-            scale = std::max(scale, std::abs(dq1.raw()[k]));
+          for (std::size_t c = 0; c < dq1.size(); ++c) {
+            worst = std::max(worst, std::abs(dq1.raw()[c] - dq2.raw()[c]));
+            scale = std::max(scale, std::abs(dq1.raw()[c]));
           }
         }
         INFO((roe ? "Roe-type" : "Rusanov-type") << ", line axis " << line_axis << (refactored ? ", refactored" : "")
                                                  << ": largest difference " << worst << " of " << scale);
         CHECK(scale > 1e-3);
-        CHECK(worst > 0);               // float sweeps: not the double ones
-        CHECK(worst < 1e-5 * scale);    // but within float round-off of them
+        CHECK(worst > 0);             // float sweeps: not the double ones
+        CHECK(worst < 1e-5 * scale);  // but within float round-off of them
       }
 }
 
@@ -397,56 +392,34 @@ TEST_CASE("refactor() with kept blocks equals a new sweep for another diagonal",
   // a new pseudo CFL changes only the caller's diagonal d: the line systems formed again from the
   // kept blocks give the sweep of a fresh prepare() with that d, to round-off (the diagonal blocks
   // are stored less d and d added back)
-  using G = gas::IdealGas<2, 1>;
-  constexpr int N = G::n_vars;
-  using Block = Eigen::Matrix<Real, N, N>;
-  const G gas;
-  const Index ni = 6, nj = 5;
-  const mesh::CurvilinearGeometry<2> geo(curved_block(ni, nj, 0.04, 2, 0.06));
-  testing::RandomStates<2, 1> rs(12, 0.7);
-  solver::BlockField<2> u({ni, nj}, 3, N), d1({ni, nj}, 0, N), d2({ni, nj}, 0, N), b({ni, nj}, 0, N);
-  fill_random_states(u, gas, rs);
-  solver::for_each_cell<2>({ni, nj}, [&](const std::array<Index, 2>& c) {
-    for (int v = 0; v < N; ++v) {
-      d1.cell(c)[v] = geo.volume(c) * 20.0;
-      d2.cell(c)[v] = geo.volume(c) * (2.0 + 0.1 * v);
-      b.cell(c)[v] = rs.uniform(-1, 1);
-    }
-  });
-  solver::FaceScalars<2> r({ni, nj});
-  solver::add_inviscid_face_radii<2>(u, geo, gas, 1.0, r);
-  Block refl = Block::Identity();
-  refl(2, 2) = -1;
-  auto ghost_jacobian = [&](const std::array<Index, 2>&, int a, bool) -> const Block* {
-    return a == 0 ? &refl : nullptr;
-  };
+  using G = LineSystemCase::G;
+  constexpr int N = LineSystemCase::N;
+  LineSystemCase k(12);
+  const auto ghost_jacobian = k.ghost_jacobian();
   for (bool roe : {false, true})
     for (int line_axis : {0, 1}) {
       solver::LineGaussSeidel<2, G> fresh, kept;
       fresh.roe = kept.roe = roe;
       fresh.cache = kept.cache = true;
       kept.keep_blocks = true;
-      solver::BlockField<2> dq1({ni, nj}, 3, N), dq2({ni, nj}, 3, N);
+      solver::BlockField<2> dq1({k.ni, k.nj}, 3, N), dq2({k.ni, k.nj}, 3, N);
       std::fill(dq1.raw(), dq1.raw() + dq1.size(), 0.0);
       std::fill(dq2.raw(), dq2.raw() + dq2.size(), 0.0);
-      kept.prepare(u, geo, r, gas);
-      kept.sweep(u, geo, gas, d1, b, dq2, line_axis, true, ghost_jacobian);  // keeps the blocks for d1
-      CHECK_THROWS_AS(kept.refactor(d2, 1 - line_axis), std::logic_error);
-      kept.refactor(d2, line_axis);
+      kept.prepare(k.u, k.geo, k.r, k.gas);
+      kept.sweep(k.u, k.geo, k.gas, k.d, k.b, dq2, line_axis, true, ghost_jacobian);  // keeps the blocks for d
+      CHECK_THROWS_AS(kept.refactor(k.d2, 1 - line_axis), std::logic_error);
+      kept.refactor(k.d2, line_axis);
       std::fill(dq2.raw(), dq2.raw() + dq2.size(), 0.0);
-      fresh.prepare(u, geo, r, gas);
+      fresh.prepare(k.u, k.geo, k.r, k.gas);
       Real worst = 0, scale = 0;
       for (int sweep = 0; sweep < 4; ++sweep) {
-        for (Index i = 0; i < ni; ++i)
-          for (Index j : {Index(-1), nj})
-            for (int v = 0; v < N; ++v) dq1.cell({i, j})[v] = rs.uniform(-0.1, 0.1);
-        std::copy(dq1.raw(), dq1.raw() + dq1.size(), dq2.raw());
+        k.new_halo(dq1, dq2);
         const bool forward = sweep % 2 == 0;
-        fresh.sweep(u, geo, gas, d2, b, dq1, line_axis, forward, ghost_jacobian);
-        kept.sweep(u, geo, gas, d2, b, dq2, line_axis, forward, ghost_jacobian);
-        for (std::size_t k = 0; k < dq1.size(); ++k) {
-          worst = std::max(worst, std::abs(dq1.raw()[k] - dq2.raw()[k]));
-          scale = std::max(scale, std::abs(dq1.raw()[k]));
+        fresh.sweep(k.u, k.geo, k.gas, k.d2, k.b, dq1, line_axis, forward, ghost_jacobian);
+        kept.sweep(k.u, k.geo, k.gas, k.d2, k.b, dq2, line_axis, forward, ghost_jacobian);
+        for (std::size_t c = 0; c < dq1.size(); ++c) {
+          worst = std::max(worst, std::abs(dq1.raw()[c] - dq2.raw()[c]));
+          scale = std::max(scale, std::abs(dq1.raw()[c]));
         }
       }
       INFO((roe ? "Roe-type" : "Rusanov-type") << ", line axis " << line_axis << ": largest difference " << worst
@@ -457,8 +430,8 @@ TEST_CASE("refactor() with kept blocks equals a new sweep for another diagonal",
   // without kept blocks there is nothing to refactor from
   solver::LineGaussSeidel<2, G> plain;
   plain.cache = true;
-  plain.prepare(u, geo, r, gas);
-  CHECK_THROWS_AS(plain.refactor(d2, 1), std::logic_error);
+  plain.prepare(k.u, k.geo, k.r, k.gas);
+  CHECK_THROWS_AS(plain.refactor(k.d2, 1), std::logic_error);
 }
 
 TEST_CASE("block Thomas: substitute() with the kept factors equals a new solve", "[implicit]") {
