@@ -24,14 +24,12 @@ open unstable). Threads per run: OMP_NUM_THREADS = 1 unless set.
 import argparse
 import concurrent.futures as cf
 import csv
-import json
 import math
 import os
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sweep import absolutise_paths, check_common, parse_list, set_key, toml_value  # noqa: E402
+from sweep import absolutise_paths, check_common, parse_list, run_case, set_key  # noqa: E402
 
 
 def growth(cycles_csv, skip):
@@ -75,18 +73,7 @@ def run_one(args, alpha0, h0):
         set_key(lines, "stop.t_end", repr(args.t_end))
         set_key(lines, "output.directory", '"."')
         set_key(lines, "output.label", f'"amplitude map alpha_0 = {alpha0} deg, initial_h = {h0} c"')
-        for item in args.set:
-            k, v = item.split("=", 1)
-            set_key(lines, k.strip(), toml_value(v.strip()))
-        with open(os.path.join(folder, "case.toml"), "w") as f:
-            f.write("\n".join(lines) + "\n")
-        cmd = [os.path.abspath(args.lco2d), "--case", "case.toml", "--summary", "summary.json"]
-        if os.path.exists(os.path.join(folder, "checkpoint.bin")):
-            cmd += ["--restart", "checkpoint.bin"]
-        env = dict(os.environ)
-        env.setdefault("OMP_NUM_THREADS", "1")
-        with open(os.path.join(folder, "run.log"), "a") as log:
-            rc = subprocess.call(cmd, cwd=folder, stdout=log, stderr=subprocess.STDOUT, env=env)
+        rc = run_case(args, folder, lines)
         if rc != 0 or not os.path.exists(summary):
             return dict(alpha0=alpha0, h0=h0, run=name, status=f"failed (exit {rc}, see {folder}/run.log)")
     cyc = os.path.join(folder, "cycles.csv")

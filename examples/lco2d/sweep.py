@@ -84,6 +84,23 @@ def check_common(args, who):
             sys.exit(f"{who}: --set expects section.key=value, got '{item}'")
 
 
+def run_case(args, folder, lines):
+    """Writes folder/case.toml (the base lines, --set overrides applied) and runs lco2d on it there
+    (continuing its checkpoint when one is left), the log in folder/run.log; returns the exit code."""
+    for item in args.set:
+        k, v = item.split("=", 1)
+        set_key(lines, k.strip(), toml_value(v.strip()))
+    with open(os.path.join(folder, "case.toml"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    cmd = [os.path.abspath(args.lco2d), "--case", "case.toml", "--summary", "summary.json"]
+    if os.path.exists(os.path.join(folder, "checkpoint.bin")):
+        cmd += ["--restart", "checkpoint.bin"]
+    env = dict(os.environ)
+    env.setdefault("OMP_NUM_THREADS", "1")
+    with open(os.path.join(folder, "run.log"), "a") as log:
+        return subprocess.call(cmd, cwd=folder, stdout=log, stderr=subprocess.STDOUT, env=env)
+
+
 def run_one(args, alpha0, aoa):
     name = f"a0_{alpha0:+.4f}_aoa_{aoa:+.4f}".replace("+", "p").replace("-", "m")
     folder = os.path.join(args.out, name)
@@ -98,19 +115,7 @@ def run_one(args, alpha0, aoa):
     set_key(lines, "structure.initial_pitch_deg", repr(aoa))
     set_key(lines, "output.directory", '"."')
     set_key(lines, "output.label", f'"sweep alpha_0 = {alpha0} deg, initial AoA = {aoa} deg"')
-    for item in args.set:
-        k, v = item.split("=", 1)
-        set_key(lines, k.strip(), toml_value(v.strip()))
-    case = os.path.join(folder, "case.toml")
-    with open(case, "w") as f:
-        f.write("\n".join(lines) + "\n")
-    cmd = [os.path.abspath(args.lco2d), "--case", "case.toml", "--summary", "summary.json"]
-    if os.path.exists(os.path.join(folder, "checkpoint.bin")):
-        cmd += ["--restart", "checkpoint.bin"]
-    env = dict(os.environ)
-    env.setdefault("OMP_NUM_THREADS", "1")
-    with open(os.path.join(folder, "run.log"), "a") as log:
-        rc = subprocess.call(cmd, cwd=folder, stdout=log, stderr=subprocess.STDOUT, env=env)
+    rc = run_case(args, folder, lines)
     if rc != 0 or not os.path.exists(summary):
         return name, alpha0, aoa, None, f"failed (exit {rc}, see {folder}/run.log)"
     with open(summary) as f:
