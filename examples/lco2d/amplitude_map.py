@@ -29,7 +29,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sweep import absolutise_paths, check_common, parse_list, run_case, set_key  # noqa: E402
+from sweep import absolutise_paths, check_common, parse_list, pyplot, run_case, set_key  # noqa: E402
 
 
 def growth(cycles_csv, skip):
@@ -179,12 +179,8 @@ def main():
               f"{'stable' if r['stable'] else 'unstable'}", flush=True)
     if not found:
         print("amplitude_map.py: no sign change of sigma between the amplitudes run: no limit cycle bracketed")
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        print("amplitude_map.py: matplotlib missing: no plot (map.csv, roots.csv written)")
+    plt = pyplot("amplitude_map.py", "map.csv, roots.csv")
+    if plt is None:
         return
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for a0 in alpha0s:

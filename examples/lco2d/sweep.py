@@ -84,6 +84,18 @@ def check_common(args, who):
             sys.exit(f"{who}: --set expects section.key=value, got '{item}'")
 
 
+def pyplot(who, written):
+    """matplotlib.pyplot on the Agg back-end, or None (saying so) when matplotlib is missing."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print(f"{who}: matplotlib missing: no plot ({written} written)")
+        return None
+    return plt
+
+
 def run_case(args, folder, lines):
     """Writes folder/case.toml (the base lines, --set overrides applied) and runs lco2d on it there
     (continuing its checkpoint when one is left), the log in folder/run.log; returns the exit code."""
@@ -161,12 +173,8 @@ def main():
             f.write(f"| {a0} | {aoa} | {s['lco_status']} | {s['h_mm']:.4f} | {s['alpha_deg']:.4f} | "
                     f"{s['frequency_hz']:.2f} | {s['phase_deg']:.1f} | {s['mean_cl']:.4f} | {s['mean_cm']:.4f} | "
                     f"{s['cycles']} | {s['t']:.1f} |\n")
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        print("sweep.py: matplotlib missing: no plot (sweep.csv and sweep.md written)")
+    plt = pyplot("sweep.py", "sweep.csv and sweep.md")
+    if plt is None:
         return
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for aoa in sorted({r[1] for r in results}):

@@ -17,10 +17,11 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from script_checks import check, verdict  # noqa: E402
+
 SCRIPT = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
     os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "lco2d", "amplitude_map.py")
-failures = []
-checks = 0
 
 STAND_IN = r'''#!{python}
 import json, os, re, sys
@@ -41,13 +42,6 @@ with open("cycles.csv", "w") as f:
 json.dump({{"steps": 1}}, open(sys.argv[sys.argv.index("--summary") + 1], "w"))
 '''
 
-
-def check(cond, what):
-    global checks
-    checks += 1
-    if not cond:
-        failures.append(what)
-        print(f"FAIL: {what}")
 
 
 def run(*args):
@@ -119,8 +113,7 @@ def main():
                          "--set", "nonsense")
         check(rc != 0 and "section.key=value" in se, "a malformed --set is refused")
 
-    print(f"{checks - len(failures)} of {checks} checks passed")
-    return 1 if failures else 0
+    return verdict()
 
 
 if __name__ == "__main__":

@@ -17,18 +17,12 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from script_checks import check, verdict  # noqa: E402
+
 SCRIPT = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
     os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "steady_airfoil", "grid_convergence.py")
-failures = []
-checks = 0
 
-
-def check(cond, what):
-    global checks
-    checks += 1
-    if not cond:
-        failures.append(what)
-        print(f"FAIL: {what}")
 
 
 def close(a, b, tol):
@@ -239,8 +233,7 @@ def main():
         else:
             print("note: matplotlib not importable by this interpreter; the --plot check is skipped")
 
-    print(f"{checks - len(failures)} of {checks} checks passed")
-    return 1 if failures else 0
+    return verdict()
 
 
 if __name__ == "__main__":
