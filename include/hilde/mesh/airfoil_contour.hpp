@@ -102,15 +102,21 @@ inline SurfaceTable make_surface_table(const AirfoilSpline& sp, Real t_te, Real 
 /// grows linearly with slope ln(ratio), the nodes (integer values of int ds / Delta) are in geometric
 /// progression with exactly that ratio, and an interval starting at s has the length
 /// Delta(s) (ratio - 1) / ln(ratio); the interval-length limits are converted to Delta with that factor.
-inline std::vector<Real> surface_spacing(const SurfaceTable& tab, Real base, Real te, Real le, Real ratio) {
+/// Writes into `d` (resized; reusing one buffer over a search spares a large allocation per call).
+inline void surface_spacing(const SurfaceTable& tab, Real base, Real te, Real le, Real ratio, std::vector<Real>& d) {
   const std::size_t n = tab.t.size();
   const Real slope = std::log(ratio), f = slope / (ratio - 1.0);
-  std::vector<Real> d(n);
+  d.resize(n);
   for (std::size_t q = 0; q < n; ++q) d[q] = f * std::min(base, tab.curvature_limit[q]);
   d.front() = std::min(d.front(), f * te);
   d.back() = std::min(d.back(), f * le);
   for (std::size_t q = 1; q < n; ++q) d[q] = std::min(d[q], d[q - 1] + slope * (tab.s[q] - tab.s[q - 1]));
   for (std::size_t q = n - 1; q-- > 0;) d[q] = std::min(d[q], d[q + 1] + slope * (tab.s[q + 1] - tab.s[q]));
+}
+
+inline std::vector<Real> surface_spacing(const SurfaceTable& tab, Real base, Real te, Real le, Real ratio) {
+  std::vector<Real> d;
+  surface_spacing(tab, base, te, le, ratio, d);
   return d;
 }
 
@@ -160,9 +166,13 @@ inline std::vector<Real> place_nodes(const SurfaceTable& tab, const std::vector<
 /// when even an unlimited base spacing needs more than m intervals (all spacings are then scaled).
 inline std::array<Real, 2> solve_base_spacing(const std::vector<const SurfaceTable*>& tabs, Real te, Real le,
                                               Real ratio, Index m) {
+  std::vector<Real> d;
   auto total = [&](Real base) {
     Real c = 0;
-    for (const auto* tab : tabs) c += interval_count(*tab, surface_spacing(*tab, base, te, le, ratio));
+    for (const auto* tab : tabs) {
+      surface_spacing(*tab, base, te, le, ratio, d);
+      c += interval_count(*tab, d);
+    }
     return c;
   };
   Real len = 0;
@@ -172,7 +182,9 @@ inline std::array<Real, 2> solve_base_spacing(const std::vector<const SurfaceTab
   Real a = std::log(1e-6 * std::min(te, le)), b = std::log(len);
   for (int it = 0; it < 100; ++it) {
     const Real mid = 0.5 * (a + b);
+    const bool last = mid == a || mid == b;  // no double between a and b: the bounds stay put from here on
     (total(std::exp(mid)) > static_cast<Real>(m) ? a : b) = mid;
+    if (last) break;
   }
   return {std::exp(0.5 * (a + b)), 1.0};
 }
@@ -204,10 +216,13 @@ inline AirfoilContour redistribute(const AirfoilSpline& sp, const ContourOptions
   // Too few intervals for the requested spacings at max_ratio: raise the ratio (up to 1.3) before
   // scaling all spacings up.
   Real ratio = opt.max_ratio;
+  std::vector<Real> d_scratch;
   auto n_unlimited = [&](Real g) {
-    Real big = std::max(lower.length(), upper.length());
-    return detail::interval_count(lower, detail::surface_spacing(lower, big, te_corner, le, g)) +
-           detail::interval_count(upper, detail::surface_spacing(upper, big, te_corner, le, g));
+    const Real big = std::max(lower.length(), upper.length());
+    detail::surface_spacing(lower, big, te_corner, le, g, d_scratch);
+    const Real n_low = detail::interval_count(lower, d_scratch);
+    detail::surface_spacing(upper, big, te_corner, le, g, d_scratch);
+    return n_low + detail::interval_count(upper, d_scratch);
   };
   if (n_unlimited(ratio) > static_cast<Real>(m)) {
     const Real g_max = std::max(opt.max_ratio, 1.3);
@@ -217,7 +232,9 @@ inline AirfoilContour redistribute(const AirfoilSpline& sp, const ContourOptions
       Real a = ratio, b = g_max;
       for (int it = 0; it < 60; ++it) {
         const Real mid = 0.5 * (a + b);
+        const bool last = mid == a || mid == b;  // as in solve_base_spacing
         (n_unlimited(mid) > static_cast<Real>(m) ? a : b) = mid;
+        if (last) break;
       }
       ratio = b;
     }
