@@ -2,10 +2,10 @@
 // (ctest runs 1, 2 and 4): the states are bitwise those of a single-block run computed on every
 // rank, the residual history is that run's to round-off and bitwise that of the 4 x 2 split in one
 // process, forces and surface data agree, and 1 or 2 OpenMP threads change nothing. Also the
-// distributed halo exchange against the serial one, and a non-physical state failing alike on
-// every rank; in 3D, the exchange of coordinates across a translated periodic span. Every check
-// is a CHECK, never a REQUIRE: a rank leaving a test case early would leave the others waiting in
-// a collective.
+// distributed halo exchange against the serial one (aligned and oriented blocks), and a
+// non-physical state failing alike on every rank; in 3D, the exchange of coordinates across a
+// translated periodic span. Every check is a CHECK, never a REQUIRE: a rank leaving a test case
+// early would leave the others waiting in a collective.
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 
@@ -81,7 +81,18 @@ TEST_CASE("distributed halo exchange fills the ghosts of the serial one bitwise"
   Mpi comm;
   // 25 x 13 cells: blocks of 7 or 6 cells, so neighbours differ in size (and strides) along the interface
   const auto size = GENERATE(std::pair<Index, Index>{24, 12}, std::pair<Index, Index>{25, 13});
-  const auto mb = testing::ellipse_blocks(size.first, size.second, {4, 2});
+  // aligned, then every block re-indexed by another of the 8 orientations of two axes (the message
+  // of a rotated or mirrored neighbour is packed in the receiver's order)
+  const bool oriented = GENERATE(false, true);
+  auto mb = testing::ellipse_blocks(size.first, size.second, {4, 2});
+  if (oriented)
+    for (int b = 0; b < mb.size(); ++b) {
+      mesh::Orientation o;
+      if (b / 4) o.axis = {1, 0, 2};
+      o.reversed = {(b & 1) != 0, (b & 2) != 0, false};
+      mesh::reorient<2>(mb, b, o);
+    }
+  mb.validate();
   Fields global;
   for (int b = 0; b < mb.size(); ++b) {
     solver::BlockField<2> f(mb.blocks[std::size_t(b)].cells(), 3, 4);

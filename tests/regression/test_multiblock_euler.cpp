@@ -104,3 +104,55 @@ TEST_CASE("a left-hand side kept over implicit iterations (lhs_every) converges 
   CHECK(std::abs(fa.cd - fc.cd) < 1e-9);
   CHECK(c[1] != b[1]);  // the float sweeps give other iterates from the first backward half sweep on
 }
+
+TEST_CASE("rotated blocks: the implicit iteration of the aligned split, the same steady state",
+          "[regression][multiblock][implicit][orientation]") {
+  // the 2 x 2 split with blocks re-indexed by rotations and the lines following them
+  // (wall_normal_axes). Where a block keeps the direction of its transverse axis, its line
+  // Gauss-Seidel sweeps visit the lines in the aligned block's order and a line is solved the other
+  // way round: the iterates agree to the noise of the finite-difference wall Jacobians (the
+  // reflection about a reversed normal rounds otherwise; measured 1.6e-9); a reversed transverse
+  // axis reverses the sweep order, which gives other iterates, and with one sweep per iteration
+  // sweeps that oppose each other across interfaces converge slower (all four rotations: 3.5e-8
+  // after 400 iterations against 9e-15), with two sweeps as fast as the aligned split
+  auto rotated = [](const std::array<int, 4>& quarters) {
+    auto g = ellipse_blocks(48, 24, {2, 2});
+    for (int b = 0; b < 4; ++b) {
+      const int q = quarters[std::size_t(b)];
+      mesh::Orientation o;
+      if (q % 2) o.axis = {1, 0, 2};
+      o.reversed = {q == 2 || q == 3, q == 1 || q == 2, false};
+      mesh::reorient<2>(g, b, o);
+    }
+    return g;
+  };
+  auto run = [](mesh::MultiBlockGrid<2> g, int iterations, int sweeps, std::vector<Real>& l2) {
+    solver::ImplicitOptions io;
+    io.cfl = 50;
+    io.cfl_ramp = 10;
+    io.sweeps = sweeps;
+    io.block_line_axis = mesh::wall_normal_axes<2>(g, 1);
+    Solver s(std::move(g), free_stream(0.02));
+    for (int it = 0; it < iterations; ++it) l2.push_back(s.implicit_pseudo_step(io).l2);
+    return s.forces(1.0, 0.25, 0.0);
+  };
+  std::vector<Real> aligned, kept, turned;
+  // quarter 3: new i along the old j (the line axis) reversed, new j along the old i (kept);
+  // quarter 2: both reversed
+  run(rotated({0, 0, 0, 0}), 6, 1, aligned);
+  run(rotated({3, 0, 3, 3}), 6, 1, kept);
+  run(rotated({2, 0, 2, 2}), 6, 1, turned);
+  for (std::size_t it = 0; it < 6; ++it) {
+    CHECK(kept[it] == Approx(aligned[it]).epsilon(1e-7));
+    if (it >= 1) CHECK(std::abs(turned[it] - aligned[it]) > 1e-5 * aligned[it]);  // measured 1.2e-4 at iteration 1
+  }
+  std::vector<Real> a, all;
+  const auto fa = run(rotated({0, 0, 0, 0}), 150, 2, a);
+  const auto fr = run(rotated({0, 1, 2, 3}), 150, 2, all);
+  INFO("drop " << a.back() / a.front() << " (aligned), " << all.back() / all.front() << " (all four rotations)");
+  CHECK(a.back() < 1e-11 * a.front());
+  CHECK(all.back() < 1e-11 * all.front());
+  CHECK(std::abs(fr.cl - fa.cl) < 1e-10);
+  CHECK(std::abs(fr.cd - fa.cd) < 1e-10);
+  CHECK(std::abs(fr.cm - fa.cm) < 1e-10);
+}

@@ -1,5 +1,5 @@
-// Ghost layers of block interfaces: copies of the neighbour's interior cells (aligned interfaces,
-// mesh/block_topology.hpp). Serial exchange within one process; the distributed exchange
+// Ghost layers of block interfaces: copies of the neighbour's interior cells, in any orientation
+// (mesh/block_topology.hpp, mesh/orientation.hpp); a cell at a time, the reference of the exchange. Serial exchange within one process; the distributed exchange
 // (solver/halo_exchange.hpp) packs the same layers in the same order, so both fill identical values.
 #pragma once
 
@@ -47,10 +47,9 @@ void exchange_halos(std::vector<BlockField<D>>& u, const mesh::MultiBlockGrid<D>
         const auto& sp = topo.sides[static_cast<std::size_t>(b)](a, s);
         if (!sp.is_interface()) continue;
         const auto& un = u[static_cast<std::size_t>(sp.neighbour)];
-        detail::for_each_side_cell<D>(ub, a, s, with_corners, [&](const std::array<Index, D>& i, Index m) {
-          std::array<Index, D> src = i;
-          src[a] = s == mesh::Side::low ? un.cells(a) - m : m - 1;
-          const Real* from = un.cell(src);
+        const mesh::IndexMap<D> map = mesh::interface_map<D>(ub.cells(), un.cells(), a, s, sp.orientation);
+        detail::for_each_side_cell<D>(ub, a, s, with_corners, [&](const std::array<Index, D>& i, Index) {
+          const Real* from = un.cell(map(i));
           Real* to = ub.cell(i);
           for (int v = 0; v < nv; ++v) to[v] = from[v];
         });

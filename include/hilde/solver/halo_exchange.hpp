@@ -1,7 +1,8 @@
 // Interface ghost layers of distributed blocks: each rank holds the fields of the blocks it owns
 // (parallel/block_partition.hpp). A ghost slab whose neighbour block lives on the same rank is
 // copied directly, exactly as exchange_halos (solver/halo.hpp) does; one whose neighbour lives on
-// another rank arrives as a message packed by that rank in the receiver's slab order. Both copy
+// another rank arrives as a message packed by that rank in the receiver's slab order (through the
+// receiver's interface map, so any orientation packs right). Both copy
 // Reals without arithmetic, so the ghosts get the values of the serial exchange bit for bit.
 #pragma once
 
@@ -22,32 +23,37 @@
 namespace hilde::solver {
 
 namespace detail {
-/// Storage offsets of one side slab of a field, visited in the order of for_each_side_cell
-/// (ghost layer m = 1..g along `axis`, last axis fastest), as start + sum_t k_t step_t. With
-/// `ghost_side` the slab is the field's own ghost layers at `side`; without, it is the interior
-/// layers that fill a neighbour's ghosts at `side` (layer m: index n - m for a low side, m - 1 for
-/// a high side). Walking offsets instead of indices makes the copies a few strided loops.
+/// Storage offsets of one ghost slab, visited in the order of for_each_side_cell (ghost layer
+/// m = 1..g along `axis`, last axis fastest), as start + sum_t k_t step_t: either the ghost cells
+/// themselves (a field's own ghost layers at `side`) or, through an interface map, the cells of the
+/// neighbour's field that fill them (`source`). Both are affine in k, whatever the orientation, so
+/// walking offsets instead of indices makes every copy a few strided loops.
 template <int D>
 struct SlabWalk {
   Index start = 0;
   std::array<Index, D> step{}, ext{};
 
-  SlabWalk(const BlockField<D>& f, int axis, mesh::Side side, bool with_corners, bool ghost_side) {
-    const Index g = f.ghosts();
-    const bool low = side == mesh::Side::low;
-    std::array<Index, D> a{};  // allocated index of the first visited cell
-    for (int t = 0; t < D; ++t) {
-      if (t == axis) {
-        ext[t] = g;
-        step[t] = (low ? -1 : 1) * f.stride(t);  // layer m + 1 lies one cell further out
-        a[t] = ghost_side ? (low ? g - 1 : g + f.cells(t)) : (low ? g + f.cells(t) - 1 : g);
-      } else {
-        ext[t] = f.cells(t) + (with_corners ? 2 * g : 0);
-        step[t] = f.stride(t);
-        a[t] = with_corners ? 0 : g;
-      }
-    }
-    start = f.offset(a);
+  SlabWalk() = default;
+  /// The ghost cells of f at (axis, side).
+  SlabWalk(const BlockField<D>& f, int axis, mesh::Side side, bool with_corners)
+      : SlabWalk(f.cells(), f.ghosts(), axis, side, with_corners, [&](const std::array<Index, D>& i) {
+          return f.offset(f.shifted(i));
+        }) {}
+
+  /// The cells of `src` that fill the ghost slab at (axis, side) of a block with `cells` and the same
+  /// ghost layers, ghost cell i reading src's cell map(i).
+  static SlabWalk source(const std::array<Index, D>& cells, int axis, mesh::Side side, bool with_corners,
+                         const mesh::IndexMap<D>& map, const BlockField<D>& src) {
+    return SlabWalk(cells, src.ghosts(), axis, side, with_corners,
+                    [&](const std::array<Index, D>& i) { return src.offset(src.shifted(map(i))); });
+  }
+
+  /// Cells of a ghost slab at (axis, side) of a block with `cells`.
+  static std::size_t cells_of(const std::array<Index, D>& cells, Index g, int axis, bool with_corners) {
+    std::size_t n = static_cast<std::size_t>(g);
+    for (int t = 0; t < D; ++t)
+      if (t != axis) n *= static_cast<std::size_t>(cells[t] + (with_corners ? 2 * g : 0));
+    return n;
   }
 
   /// Calls fn(offset) for every cell of the slab, in order.
@@ -56,8 +62,7 @@ struct SlabWalk {
     walk(*this, *this, [&](Index o, Index) { fn(o); });
   }
 
-  /// Walks two slabs of the same extents (a ghost slab and the interior slab that fills it, whose
-  /// fields may differ in size along the interface axis, hence in strides) in lockstep:
+  /// Walks two slabs of the same extents (a ghost slab and the cells that fill it) in lockstep:
   /// fn(offset in a, offset in b).
   template <class Fn>
   static void walk(const SlabWalk& a, const SlabWalk& b, Fn&& fn) {
@@ -77,6 +82,28 @@ struct SlabWalk {
         }
     }
   }
+
+ private:
+  /// Slab k of the ghost layers at (axis, side): cell i(k) with i_axis = -1 - k_axis (low) or
+  /// n + k_axis (high), i_t = k_t (- g with corners) across; `offset` of i(k) is affine in k.
+  template <class Offset>
+  SlabWalk(const std::array<Index, D>& cells, Index g, int axis, mesh::Side side, bool with_corners, Offset&& offset) {
+    const bool low = side == mesh::Side::low;
+    auto index = [&](const std::array<Index, D>& k) {
+      std::array<Index, D> i{};
+      for (int t = 0; t < D; ++t)
+        i[t] = t == axis ? (low ? -1 - k[t] : cells[t] + k[t]) : k[t] - (with_corners ? g : 0);
+      return i;
+    };
+    for (int t = 0; t < D; ++t) ext[t] = t == axis ? g : cells[t] + (with_corners ? 2 * g : 0);
+    const std::array<Index, D> k0{};
+    start = offset(index(k0));
+    for (int t = 0; t < D; ++t) {
+      std::array<Index, D> k = k0;
+      k[t] = 1;
+      step[t] = offset(index(k)) - start;
+    }
+  }
 };
 }  // namespace detail
 
@@ -93,6 +120,11 @@ class HaloExchange {
   HaloExchange(const mesh::MultiBlockGrid<D>& topo, const parallel::BlockPartition& part)
       : m_max_tag(2 * D * topo.size() - 1) {
     require(part.blocks() == topo.size(), "HaloExchange: the partition has another number of blocks than the grid");
+    auto cells = [&](int b) {
+      std::array<Index, D> n{};
+      for (int t = 0; t < D; ++t) n[t] = topo.blocks[std::size_t(b)].cells(t);
+      return n;
+    };
     for (int l = 0; l < part.local_blocks(); ++l) {
       const int b = part.global_id(l);
       for (int a = 0; a < D; ++a)
@@ -100,15 +132,20 @@ class HaloExchange {
           const auto& sp = topo.sides[static_cast<std::size_t>(b)](a, s);
           if (!sp.is_interface()) continue;
           const int nb = sp.neighbour;
+          const auto map = mesh::interface_map<D>(cells(b), cells(nb), a, s, sp.orientation);
           // receives and local copies: the ghosts of local block b from nb
           if (part.owns(nb))
-            m_copies.push_back({l, a, s, part.local_index(nb), -1, sp.offset});
+            m_copies.push_back({l, a, s, part.local_index(nb), -1, sp.offset, cells(b), map});
           else
-            m_recvs.push_back({l, a, s, part.owner(nb), tag(b, a, s), sp.offset});
-          // sends: b's interior near side s fills the ghosts of nb's opposite side
+            m_recvs.push_back({l, a, s, part.owner(nb), tag(b, a, s), sp.offset, cells(b), map});
+          // sends: b's cells near side s fill the ghosts of nb's side that meets it, in that slab's
+          // order (nb's map back to b)
           if (!part.owns(nb)) {
-            const mesh::Side o = s == mesh::Side::low ? mesh::Side::high : mesh::Side::low;
-            m_sends.push_back({l, a, o, part.owner(nb), tag(nb, a, o), {}});
+            const int na = sp.orientation.axis[std::size_t(a)];
+            const mesh::Side ns = sp.orientation.neighbour_side(a, s);
+            const auto& back = topo.sides[static_cast<std::size_t>(nb)](na, ns);
+            m_sends.push_back({l, na, ns, part.owner(nb), tag(nb, na, ns), {}, cells(nb),
+                               mesh::interface_map<D>(cells(nb), cells(b), na, ns, back.orientation)});
           }
         }
     }
@@ -124,40 +161,44 @@ class HaloExchange {
   void operator()(std::vector<BlockField<D>>& u, C& comm, bool with_corners = false, bool translate = false) {
     require(m_max_tag <= comm.max_tag(), "HaloExchange: " + std::to_string(m_max_tag) +
                                              " exceeds the communicator's largest tag");
-    for (const auto& f : u)
+    const int nv = u.empty() ? 0 : u.front().n_vars();
+    const Index g = u.empty() ? 0 : u.front().ghosts();
+    for (const auto& f : u) {
+      require(f.n_vars() == nv && f.ghosts() == g, "HaloExchange: the blocks' fields differ in ghost layers or values per cell");
       require(!translate || f.n_vars() == D, "HaloExchange: translated exchange of a field that does not hold coordinates");
+    }
     // buffers: receives first, then sends; offsets in Reals
+    auto slab_size = [&](const Slab& m) {
+      return detail::SlabWalk<D>::cells_of(m.cells, g, m.axis, with_corners) * std::size_t(nv);
+    };
     std::size_t n_recv = 0, n_send = 0;
     m_recv_offset.clear();
     m_send_offset.clear();
     for (const auto& m : m_recvs) {
       m_recv_offset.push_back(n_recv);
-      n_recv += slab_size(u[static_cast<std::size_t>(m.local)], m.axis, with_corners);
+      n_recv += slab_size(m);
     }
     for (const auto& m : m_sends) {
       m_send_offset.push_back(n_send);
-      n_send += slab_size(u[static_cast<std::size_t>(m.local)], m.axis, with_corners);
+      n_send += slab_size(m);
     }
     m_recv_buf.resize(n_recv);
     m_send_buf.resize(n_send);
     m_requests.clear();
     for (std::size_t k = 0; k < m_recvs.size(); ++k) {
       const auto& m = m_recvs[k];
-      const std::size_t n = slab_size(u[static_cast<std::size_t>(m.local)], m.axis, with_corners);
-      m_requests.push_back(comm.irecv(std::span<Real>(m_recv_buf.data() + m_recv_offset[k], n), m.peer, m.tag));
+      m_requests.push_back(comm.irecv(std::span<Real>(m_recv_buf.data() + m_recv_offset[k], slab_size(m)), m.peer, m.tag));
     }
     for (std::size_t k = 0; k < m_sends.size(); ++k) {
       const auto& m = m_sends[k];
       const BlockField<D>& un = u[static_cast<std::size_t>(m.local)];
       Real* out = m_send_buf.data() + m_send_offset[k];
-      const int nv = un.n_vars();
       const Real* from = un.raw();
-      // the receiver's side, so the cells come in the order the receiver unpacks them
-      detail::SlabWalk<D>(un, m.axis, m.side, with_corners, false)([&](Index o) {
+      // the receiver's slab, so the cells come in the order the receiver unpacks them
+      detail::SlabWalk<D>::source(m.cells, m.axis, m.side, with_corners, m.map, un)([&](Index o) {
         for (int v = 0; v < nv; ++v) *out++ = from[o + v];
       });
-      const std::size_t n = slab_size(un, m.axis, with_corners);
-      m_requests.push_back(comm.isend(std::span<const Real>(m_send_buf.data() + m_send_offset[k], n), m.peer, m.tag));
+      m_requests.push_back(comm.isend(std::span<const Real>(m_send_buf.data() + m_send_offset[k], slab_size(m)), m.peer, m.tag));
     }
     // local neighbours while the messages travel, in the serial exchange's order
     for (const auto& m : m_copies) copy_local(u, m, with_corners, translate);
@@ -166,14 +207,13 @@ class HaloExchange {
       const auto& m = m_recvs[k];
       BlockField<D>& ub = u[static_cast<std::size_t>(m.local)];
       const Real* in = m_recv_buf.data() + m_recv_offset[k];
-      const int nv = ub.n_vars();
       Real* to = ub.raw();
       if (translate && is_translated(m)) {
-        detail::SlabWalk<D>(ub, m.axis, m.side, with_corners, true)([&](Index o) {
+        detail::SlabWalk<D>(ub, m.axis, m.side, with_corners)([&](Index o) {
           for (int v = 0; v < nv; ++v) to[o + v] = *in++ + m.offset[std::size_t(v)];
         });
       } else {
-        detail::SlabWalk<D>(ub, m.axis, m.side, with_corners, true)([&](Index o) {
+        detail::SlabWalk<D>(ub, m.axis, m.side, with_corners)([&](Index o) {
           for (int v = 0; v < nv; ++v) to[o + v] = *in++;
         });
       }
@@ -193,25 +233,20 @@ class HaloExchange {
     int peer;    ///< rank (messages) or local source block (copies)
     int tag;
     std::array<Real, 3> offset;  ///< periodic shift of the filled ghosts (copies, receives)
+    std::array<Index, D> cells;  ///< cells of the block whose ghosts are filled
+    mesh::IndexMap<D> map;       ///< from the filled ghosts to the cells that fill them
   };
 
   static bool is_translated(const Slab& m) { return m.offset[0] != 0 || m.offset[1] != 0 || m.offset[2] != 0; }
 
   static int tag(int b, int a, mesh::Side s) { return (b * D + a) * 2 + static_cast<int>(s); }
 
-  static std::size_t slab_size(const BlockField<D>& f, int axis, bool with_corners) {
-    std::size_t n = static_cast<std::size_t>(f.ghosts()) * static_cast<std::size_t>(f.n_vars());
-    for (int t = 0; t < D; ++t)
-      if (t != axis) n *= static_cast<std::size_t>(f.cells(t) + (with_corners ? 2 * f.ghosts() : 0));
-    return n;
-  }
-
   static void copy_local(std::vector<BlockField<D>>& u, const Slab& m, bool with_corners, bool translate) {
     auto& ub = u[static_cast<std::size_t>(m.local)];
     const auto& un = u[static_cast<std::size_t>(m.peer)];
     const int nv = ub.n_vars();
-    // the transverse sizes agree (validated interface), so both walks have the same extents
-    const detail::SlabWalk<D> to(ub, m.axis, m.side, with_corners, true), from(un, m.axis, m.side, with_corners, false);
+    const detail::SlabWalk<D> to(ub, m.axis, m.side, with_corners);
+    const auto from = detail::SlabWalk<D>::source(m.cells, m.axis, m.side, with_corners, m.map, un);
     Real* dst = ub.raw();
     const Real* src = un.raw();
     if (translate && is_translated(m)) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "hilde/core/assert.hpp"
 #include "hilde/core/types.hpp"
@@ -19,6 +20,10 @@ struct ImplicitOptions {
   Index cfl_ramp = 100;      ///< iterations of the geometric ramp from cfl_start to cfl (0: none)
   int sweeps = 1;            ///< symmetric (forward + backward) Gauss–Seidel sweeps per iteration
   int line_axis = 1;         ///< lines of the block-tridiagonal solves (1: wall-normal on an O-grid)
+  /// Per global block, the axis of its lines where blocks are oriented differently (a user's grid
+  /// with rotated index directions: mesh::wall_normal_axes picks the axis off each block's wall);
+  /// empty (the default): line_axis for every block.
+  std::vector<int> block_line_axis;
   Real jacobian_scale = 1;   ///< factor on the spectral radius of the left-hand side (>= 1)
   /// Left-hand-side dissipation: the Roe-type |A| of each face (true, the default) or its spectral
   /// radius (false, the Rusanov-type split: 4-6x more inner iterations with a Roe or LDE right-hand
@@ -56,6 +61,10 @@ struct ImplicitOptions {
     require(sweeps >= 1, "ImplicitOptions: sweeps must be >= 1, got " + std::to_string(sweeps));
     require(line_axis >= 0 && line_axis <= 2, "ImplicitOptions: line_axis must be 0, 1 or 2, got " +
                                                   std::to_string(line_axis));
+    for (std::size_t b = 0; b < block_line_axis.size(); ++b)
+      require(block_line_axis[b] >= 0 && block_line_axis[b] <= 2,
+              "ImplicitOptions: block_line_axis[" + std::to_string(b) + "] must be 0, 1 or 2, got " +
+                  std::to_string(block_line_axis[b]));
     require(std::isfinite(jacobian_scale) && jacobian_scale >= 1,
             "ImplicitOptions: jacobian_scale must be >= 1, got " + std::to_string(jacobian_scale));
     require(std::isfinite(entropy_fix) && entropy_fix > 0 && entropy_fix <= 1,
@@ -71,7 +80,17 @@ struct ImplicitOptions {
   /// Whether two option sets build the same left-hand side at the same CFL.
   [[nodiscard]] bool same_lhs(const ImplicitOptions& o) const {
     return roe_lhs == o.roe_lhs && entropy_fix == o.entropy_fix && jacobian_scale == o.jacobian_scale &&
-           line_axis == o.line_axis && cache_lines == o.cache_lines && lhs_single == o.lhs_single;
+           line_axis == o.line_axis && block_line_axis == o.block_line_axis && cache_lines == o.cache_lines &&
+           lhs_single == o.lhs_single;
+  }
+
+  /// The line axis of global block b (block_line_axis, else line_axis).
+  [[nodiscard]] int line_axis_of(int b) const {
+    if (block_line_axis.empty()) return line_axis;
+    require(b >= 0 && std::size_t(b) < block_line_axis.size(),
+            "ImplicitOptions: block_line_axis has " + std::to_string(block_line_axis.size()) + " entries, none for block " +
+                std::to_string(b));
+    return block_line_axis[std::size_t(b)];
   }
 
   /// CFL of pseudo iteration m (0-based): cfl_start (cfl/cfl_start)^(m/cfl_ramp), then cfl.

@@ -173,6 +173,9 @@ struct ImplicitWorkspace {
   template <class C>
   void relax(BlockSet<D, C>& bs, const std::vector<Field>& u, const Gas& gas, const ImplicitOptions& io) {
     using CellIndex = std::array<Index, D>;
+    require(io.block_line_axis.empty() || io.block_line_axis.size() == std::size_t(bs.blocks()),
+            "ImplicitOptions: block_line_axis has " + std::to_string(io.block_line_axis.size()) +
+                " entries for a grid of " + std::to_string(bs.blocks()) + " blocks");
     for (int sweep = 0; sweep < io.sweeps; ++sweep)
       for (bool forward : {true, false}) {
         bs.exchange(dq);  // the neighbours' latest dQ; physical ghosts stay zero
@@ -184,7 +187,8 @@ struct ImplicitWorkspace {
             const auto& side = jac[std::size_t(a)][high ? 1 : 0];
             return side.empty() ? nullptr : &side[side_index(n, a, c)];
           };
-          lgs[ls].sweep(u[ls], bs.geometry(l), gas, diag[ls], rhs[ls], dq[ls], io.line_axis, forward, ghost_jacobian);
+          lgs[ls].sweep(u[ls], bs.geometry(l), gas, diag[ls], rhs[ls], dq[ls], io.line_axis_of(bs.global_id(l)), forward,
+                       ghost_jacobian);
         });
       }
   }

@@ -433,7 +433,7 @@ class MultiBlockSolver {
       Field& dq = w.dq[ls];
       std::fill(dq.raw(), dq.raw() + dq.size(), 0.0);
       if (rebuild) w.update_boundary_jacobians(m_blocks, m_u, m_kernels, m_gas, l);
-      if (lhs == LhsUpdate::refactor) w.lgs[ls].refactor(w.diag[ls], io.line_axis);
+      if (lhs == LhsUpdate::refactor) w.lgs[ls].refactor(w.diag[ls], io.line_axis_of(m_blocks.global_id(l)));
     });
     ResidualNorms norms;
     norms.l2 = std::sqrt(m_blocks.sum_by_block(sums) / static_cast<Real>(total_cells()));

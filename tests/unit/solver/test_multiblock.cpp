@@ -121,6 +121,55 @@ TEST_CASE("the 4 x 2 split gives the single block's residual exactly", "[solver]
   CHECK(diff == 0.0);   // the same operations on the same numbers
 }
 
+TEST_CASE("the 4 x 2 split with its blocks rotated gives the single block's residual to round-off",
+          "[solver][multiblock][orientation]") {
+  // every block re-indexed by one of the four rotations (right-handed, as the metrics need), so the
+  // interfaces carry every orientation that occurs between right-handed blocks and the walls and
+  // far field lie on other axes and sides; a reversed axis evaluates each face with the states and
+  // the normal swapped, hence round-off, not bits
+  const auto g = annulus(48, 20);
+  const auto one = mesh::split_block<2>(g, annulus_sides(), {1, 1});
+  for (int variant = 0; variant < 2; ++variant) {
+    auto rotated = mesh::split_block<2>(g, annulus_sides(), {4, 2});
+    std::vector<mesh::Orientation> orient;
+    for (int b = 0; b < rotated.size(); ++b) {
+      mesh::Orientation o;
+      const int quarter = (b + variant) % 4;  // 0, 90, 180, 270 deg
+      if (quarter % 2) o.axis = {1, 0, 2};
+      o.reversed = {quarter == 2 || quarter == 3, quarter == 1 || quarter == 2, false};
+      orient.push_back(o);
+      mesh::reorient<2>(rotated, b, o);
+      REQUIRE(mesh::right_handed(rotated.blocks[std::size_t(b)]));
+    }
+    rotated.validate();
+    const auto r1 = residuals(one);
+    const auto rr = residuals(rotated);
+    const auto plain = mesh::split_block<2>(g, annulus_sides(), {4, 2});
+    Real diff = 0, scale = 0;
+    for (int b = 0; b < rotated.size(); ++b) {
+      const auto o = plain.origin[std::size_t(b)];
+      const auto& ori = orient[std::size_t(b)];
+      solver::for_each_cell<2>(rotated.blocks[std::size_t(b)].cells(), [&](const std::array<Index, 2>& i) {
+        std::array<Index, 2> c{};
+        for (int t = 0; t < 2; ++t) {
+          const int to = ori.axis[std::size_t(t)];
+          c[std::size_t(to)] = o[std::size_t(to)] +
+                               (ori.reversed[std::size_t(t)] ? plain.blocks[std::size_t(b)].cells(to) - 1 - i[std::size_t(t)]
+                                                             : i[std::size_t(t)]);
+        }
+        const Eigen::Map<const G2::Conserved> a(rr[std::size_t(b)].cell(i));
+        const Eigen::Map<const G2::Conserved> ref(r1[0].cell(c));
+        diff = std::max(diff, (a - ref).cwiseAbs().maxCoeff());
+        scale = std::max(scale, ref.cwiseAbs().maxCoeff());
+      });
+    }
+    INFO("variant " << variant << ": largest difference " << diff << " of " << scale);
+    CHECK(scale > 1e-3);
+    CHECK(diff > 0);  // not the same operations (a reversed face swaps its states)
+    CHECK(diff <= 1e-13 * scale);
+  }
+}
+
 TEST_CASE("boundary kernels", "[boundary]") {
   const G2 gas;
   boundary::BoundaryFace<2> face;
