@@ -43,7 +43,8 @@ struct SteadyAirfoilConfig {
   Index ni = 193, nj = 97;  ///< nodes; the O-cut node is counted twice
   Real y_plus = 10, reynolds = 1.727e6, first_spacing = 0, farfield = 20;
   Real le_spacing = 0.002, te_spacing = 0.0005;  ///< surface intervals at the leading and trailing edge
-  std::array<int, 2> blocks{8, 2};  ///< blocks around x off the wall
+  std::array<int, 2> blocks{8, 2};  ///< blocks around x off the wall (one O-grid block)
+  bool blocks_given = false;        ///< grid.blocks was in the case file
   // flow (non-dimensional: rho = 1, |u| = 1, p = 1 / (gamma M^2))
   Real mach = 0.768, alpha_deg = -0.2, gamma = 1.4;
   FlowModel model = FlowModel::euler;  ///< flow.model

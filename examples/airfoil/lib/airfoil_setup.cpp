@@ -16,6 +16,7 @@
 #include "common/data.hpp"
 #include "hilde/io/case_file.hpp"
 #include "hilde/io/plot3d.hpp"
+#include "hilde/mesh/connect.hpp"
 #include "hilde/mesh/airfoil.hpp"
 #include "hilde/mesh/ogrid.hpp"
 #include "steady_airfoil/lib/run_airfoil_impl.hpp"
@@ -49,8 +50,11 @@ void read_airfoil_grid_keys(io::CaseFile& cf, SteadyAirfoilConfig& c) {
                               "geometry.grid_file is given: the NLR 7301 of test case 77 shipped in the "
                               "repository, examples/data/nlr7301.dat [file]");
   const auto grid_file = cf.path("geometry.grid_file", "",
-                                 "Plot3D O-grid instead of coordinates: one 2D block, wall at j = 0, far field at "
-                                 "j = nj-1, i clockwise with the O-cut i = 0 == i = ni-1 [file]");
+                                 "2D Plot3D grid instead of coordinates: one O-grid block (wall at j = 0, far field "
+                                 "at j = nj-1, i clockwise with the O-cut i = 0 == i = ni-1), or any blocks in any "
+                                 "orientation whose interfaces are found from coinciding nodes (a one-block C-grid "
+                                 "is split at its wake cut); the curve that encloses the rest is the far field, "
+                                 "the others walls (docs/grids.md) [file]");
   if (has_coords) c.coordinates = coords.string();
   if (has_grid) c.grid_file = grid_file.string();
   if (has_coords && has_grid)
@@ -81,7 +85,9 @@ void read_airfoil_grid_keys(io::CaseFile& cf, SteadyAirfoilConfig& c) {
                          std::string("surface interval at the trailing edge (a smooth closed contour such as a circle: at "
                                      "its point of largest x)") + generated + " [chord]");
   const auto blocks = cf.real_list("grid.blocks", io::Range::closed(1, 1000), io::ListLength::exactly(2), {8, 2},
-                                   "blocks around x blocks off the wall of the split grid [-]");
+                                   "blocks around x blocks off the wall of the split grid (generated grids and "
+                                   "one-block O-grid files) [-]");
+  c.blocks_given = cf.present("grid.blocks");
   for (int a = 0; a < 2; ++a) {
     const double b = blocks[std::size_t(a)];
     if (b != std::floor(b)) cf.fail("grid.blocks", "entries must be whole numbers");
@@ -103,6 +109,82 @@ mesh::BlockSides<2> ogrid_sides(bool rans) {
   return mesh::o_grid_sides(rans ? mesh::SideKind::no_slip_wall : mesh::SideKind::slip_wall);
 }
 
+/// One block whose nodes i = 0 and i = ni - 1 coincide: the O-grid of the file format's first form.
+bool is_o_grid(const mesh::StructuredGrid<2>& grid) {
+  const Index ni = grid.nodes(0), nj = grid.nodes(1);
+  Real gap = 0, size = 0;
+  for (Index j = 0; j < nj; ++j) gap = std::max(gap, (grid.node({0, j}) - grid.node({ni - 1, j})).norm());
+  for (Index i = 0; i + 1 < ni; ++i) size = std::max(size, (grid.node({i + 1, 0}) - grid.node({i, 0})).norm());
+  return gap <= 1e-9 * std::max(size, Real(1e-300));
+}
+
+void set_reference(detail::AirfoilProblem& pb, const SteadyAirfoilConfig& cfg, const Eigen::Vector2d& le,
+                   const Eigen::Vector2d& te) {
+  pb.chord = (te - le).norm();
+  const Eigen::Vector2d ref = le + cfg.moment_x * (te - le);
+  pb.x_ref = ref[0];
+  pb.y_ref = ref[1];
+  pb.quarter_chord = le + 0.25 * (te - le);
+  const Real alpha = cfg.alpha_deg * 3.14159265358979323846 / 180.0;
+  pb.free_stream.rho = 1;
+  pb.free_stream.u << std::cos(alpha), std::sin(alpha);
+  pb.free_stream.p = 1.0 / (cfg.gamma * cfg.mach * cfg.mach);
+}
+
+/// A user's multi-block grid (or one block that is not an O-grid): interfaces from coinciding nodes
+/// (mesh::connect_blocks, any orientation; a one-block C-grid split at its wake cut), left-handed
+/// blocks mirrored, the enclosing boundary curve the far field and the others walls; the chord from
+/// the wall nodes (trailing edge: the one of largest x; leading edge: the one farthest from it).
+detail::AirfoilProblem multiblock_problem(const SteadyAirfoilConfig& cfg, std::vector<mesh::StructuredGrid<2>> blocks,
+                                          const AirfoilHooks& hooks) {
+  if (cfg.blocks_given)
+    throw std::invalid_argument(fmt::format("grid.blocks splits a one-block O-grid; {} has {} block(s) that are used as "
+                                            "they are: remove grid.blocks", cfg.grid_file, blocks.size()));
+  detail::AirfoilProblem pb;
+  mesh::MultiBlockGrid<2> raw;
+  raw.blocks = std::move(blocks);
+  raw.sides.resize(raw.blocks.size());
+  const auto mirrored = mesh::make_right_handed(raw);
+  mesh::Connection<2> c;
+  try {
+    c = mesh::connect_blocks<2>(std::move(raw.blocks));
+    mesh::name_body_and_far_field(c, cfg.viscous() ? mesh::SideKind::no_slip_wall : mesh::SideKind::slip_wall);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format("{}: {}", cfg.grid_file, e.what()));
+  }
+  Index cells = 0;
+  Eigen::Vector2d te(-std::numeric_limits<Real>::infinity(), 0), le = te;
+  std::vector<Eigen::Vector2d> wall, far;
+  for (const auto& b : c.boundaries) {
+    const auto& g = c.grid.blocks[std::size_t(b.block)];
+    const int t = 1 - b.axis;
+    const bool is_wall = c.grid.sides[std::size_t(b.block)](b.axis, b.side).kind != mesh::SideKind::far_field;
+    for (Index k = 0; k <= g.cells(t); ++k) {
+      std::array<Index, 2> i{};
+      i[std::size_t(b.axis)] = b.side == mesh::Side::high ? g.cells(b.axis) : 0;
+      i[std::size_t(t)] = k;
+      (is_wall ? wall : far).push_back(g.node(i));
+    }
+  }
+  for (const auto& x : wall)
+    if (x[0] > te[0]) te = x;
+  le = te;
+  for (const auto& x : wall)
+    if ((x - te).norm() > (le - te).norm()) le = x;
+  for (const auto& g : c.grid.blocks) cells += g.total_cells();
+  set_reference(pb, cfg, le, te);
+  pb.farfield_distance = std::numeric_limits<Real>::infinity();
+  for (const auto& x : far) pb.farfield_distance = std::min(pb.farfield_distance, (x - pb.quarter_chord).norm() / pb.chord);
+  pb.line_axes = mesh::wall_normal_axes<2>(c.grid, 1);
+  say(hooks, fmt::format("grid: {} ({} block(s) in the file, {} after splitting at partial interfaces{}; {} cells; "
+                         "chord {:.4g} from the wall nodes, far field {:.1f} c)",
+                         cfg.grid_file, c.grid.size() - c.splits, c.grid.size(),
+                         mirrored.empty() ? "" : fmt::format(", {} mirrored to right-handed", mirrored.size()), cells,
+                         pb.chord, pb.farfield_distance));
+  pb.grid = std::move(c.grid);
+  return pb;
+}
+
 }  // namespace
 
 detail::AirfoilProblem detail::make_airfoil_problem(const SteadyAirfoilConfig& cfg, const AirfoilHooks& hooks) {
@@ -118,17 +200,9 @@ detail::AirfoilProblem detail::make_airfoil_problem(const SteadyAirfoilConfig& c
     } catch (const std::runtime_error& e) {
       throw std::invalid_argument(e.what());
     }
-    if (blocks.size() != 1)
-      throw std::invalid_argument(fmt::format("{}: expected one O-grid block, the file has {}", cfg.grid_file,
-                                              blocks.size()));
+    if (blocks.size() != 1 || !is_o_grid(blocks.front())) return multiblock_problem(cfg, std::move(blocks), hooks);
     grid = std::move(blocks.front());
     const Index ni = grid.nodes(0), nj = grid.nodes(1);
-    Real gap = 0, size = 0;
-    for (Index j = 0; j < nj; ++j) gap = std::max(gap, (grid.node({0, j}) - grid.node({ni - 1, j})).norm());
-    for (Index i = 0; i + 1 < ni; ++i) size = std::max(size, (grid.node({i + 1, 0}) - grid.node({i, 0})).norm());
-    if (!(gap <= 1e-9 * std::max(size, Real(1e-300))))
-      throw std::invalid_argument(fmt::format("{}: not an O-grid: nodes i = 0 and i = ni-1 = {} differ by up to {:.3g}",
-                                              cfg.grid_file, ni - 1, gap));
     // trailing edge: the seam node on the wall; leading edge: the wall node farthest from it
     te = grid.node({0, 0});
     le = te;
@@ -164,19 +238,11 @@ detail::AirfoilProblem detail::make_airfoil_problem(const SteadyAirfoilConfig& c
       throw std::invalid_argument(fmt::format("grid.blocks = [{}, {}]: blocks along axis {} would be thinner than the "
                                               "3 ghost layers of the {} x {} cell grid",
                                               cfg.blocks[0], cfg.blocks[1], a, grid.cells(0), grid.cells(1)));
-  pb.chord = (te - le).norm();
-  const Eigen::Vector2d ref = le + cfg.moment_x * (te - le);
-  pb.x_ref = ref[0];
-  pb.y_ref = ref[1];
+  set_reference(pb, cfg, le, te);
   pb.grid = mesh::split_block<2>(grid, ogrid_sides(cfg.viscous()), cfg.blocks);
-  pb.quarter_chord = le + 0.25 * (te - le);
   pb.farfield_distance = std::numeric_limits<Real>::infinity();
   for (Index i = 0; i < pb.ni; ++i)
     pb.farfield_distance = std::min(pb.farfield_distance, (grid.node({i, pb.nj - 1}) - pb.quarter_chord).norm() / pb.chord);
-  const Real alpha = cfg.alpha_deg * 3.14159265358979323846 / 180.0;
-  pb.free_stream.rho = 1;
-  pb.free_stream.u << std::cos(alpha), std::sin(alpha);
-  pb.free_stream.p = 1.0 / (cfg.gamma * cfg.mach * cfg.mach);
   return pb;
 }
 

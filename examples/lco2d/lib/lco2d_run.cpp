@@ -29,7 +29,7 @@ Lco2dResult run_lco2d(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::
   if (hooks.message)
     hooks.message(fmt::format("{} blocks, {} cells; {} + Central4 + {}, dual time dt = {}, {} coupling with the {} "
                               "structure; M = {}, Re = {:.4g}; elastic axis at ({:.4f}, {:.4f})",
-                              pb.grid.size(), (pb.ni - 1) * (pb.nj - 1), airfoil_scheme_label(a.scheme),
+                              pb.grid.size(), detail::cells_of(pb.grid), airfoil_scheme_label(a.scheme),
                               a.rans() ? "SA" : "laminar", cfg.dt,
                               cfg.full_coupling ? "full" : "loose", structure_kind_key(cfg.structure), a.mach,
                               a.flow_reynolds, pb.x_ref, pb.y_ref));

@@ -280,7 +280,8 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
   history.flush();
 
   const solver::DualTimeOptions dto = dual_time_options(cfg);
-  const solver::ImplicitOptions io = implicit_options(cfg);
+  solver::ImplicitOptions io = implicit_options(cfg);
+  io.block_line_axis = detail::line_axes_for(pb, grid.size());
 
   const auto t_run = clock::now();
   auto last_report = t_run;

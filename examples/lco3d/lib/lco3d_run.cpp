@@ -20,11 +20,15 @@ Lco2dResult run_lco3d(const Lco3dConfig& cfg, const LcoHooks& hooks, const std::
   const detail::AirfoilProblem pb = detail::make_airfoil_problem(a, ah);
   const mesh::MultiBlockGrid<3> grid = mesh::extrude(pb.grid, cfg.span);
   if (hooks.message)
-    hooks.message(fmt::format("{} blocks ({} x {} x {}), {} cells ({} x {} x {}); span {:.4g} c, {}; {} + Central4, "
+    hooks.message(fmt::format("{}; span {:.4g} c, {}; {} + Central4, "
                               "turbulence {}, dual time dt = {}, {} coupling with the {} structure; M = {}, Re = {:.4g}; "
                               "elastic axis at ({:.4f}, {:.4f})",
-                              grid.size(), a.blocks[0], a.blocks[1], cfg.span.blocks,
-                              (pb.ni - 1) * (pb.nj - 1) * (cfg.span.nodes - 1), pb.ni - 1, pb.nj - 1, cfg.span.nodes - 1,
+                              pb.ni > 0 ? fmt::format("{} blocks ({} x {} x {}), {} cells ({} x {} x {})", grid.size(),
+                                                      a.blocks[0], a.blocks[1], cfg.span.blocks,
+                                                      (pb.ni - 1) * (pb.nj - 1) * (cfg.span.nodes - 1), pb.ni - 1,
+                                                      pb.nj - 1, cfg.span.nodes - 1)
+                                        : fmt::format("{} blocks ({} x {} along the span), {} cells", grid.size(),
+                                                      pb.grid.size(), cfg.span.blocks, detail::cells_of(grid)),
                               cfg.span.span,
                               cfg.span.boundary == mesh::SpanBoundary::periodic ? "periodic" : "slip-wall ends",
                               airfoil_scheme_label(a.scheme), turbulence_key(cfg.turbulence), cfg.base.dt, cfg.base.full_coupling ? "full" : "loose",

@@ -31,7 +31,10 @@ struct AirfoilProblem {
   mesh::MultiBlockGrid<2> grid;
   gas::IdealGas<2>::Primitive free_stream;
   Real chord = 1, x_ref = 0.25, y_ref = 0;
-  Index ni = 0, nj = 0;  ///< nodes of the single O-grid block before the split
+  Index ni = 0, nj = 0;  ///< nodes of the single O-grid block before the split (0: a multi-block grid)
+  /// A multi-block grid: the line solver's axis per block (mesh::wall_normal_axes); empty for the
+  /// split O-grid (lines along j everywhere).
+  std::vector<int> line_axes;
   Eigen::Vector2d quarter_chord = Eigen::Vector2d::Zero();  ///< centre of the far field's point vortex
   Real farfield_distance = 0;  ///< smallest distance of the outer nodes from the quarter chord [chord]
 };
@@ -105,6 +108,25 @@ using RansSolverRoe = solver::MultiBlockSolver<2, reconstruction::Weno5, flux::R
 /// A stall is "no new minimum of the residual, lower than this factor times the best so far, for
 /// cfg.stall_iterations iterations" (docs/cases.md, solver.stall_iterations).
 inline constexpr Real stall_improvement = 0.99;
+
+/// Cells of a multi-block grid.
+template <int D>
+[[nodiscard]] Index cells_of(const mesh::MultiBlockGrid<D>& g) {
+  Index n = 0;
+  for (const auto& b : g.blocks) n += b.total_cells();
+  return n;
+}
+
+/// The line solver's axis per block of a grid of `blocks` blocks made from pb.grid (itself, or its
+/// extrusion: 2D block b becomes blocks b m .. b m + m - 1); empty when pb has none (the split
+/// O-grid: ImplicitOptions::line_axis for every block).
+inline std::vector<int> line_axes_for(const AirfoilProblem& pb, int blocks) {
+  std::vector<int> axes;
+  if (pb.line_axes.empty()) return axes;
+  const int per = blocks / pb.grid.size();
+  for (const int a : pb.line_axes) axes.insert(axes.end(), std::size_t(per), a);
+  return axes;
+}
 
 /// The implicit pseudo iteration of a case: its [solver] keys, with the CFL ramp of the steady
 /// iterations or of every dual-time step (unsteady.cfl_ramp).
@@ -219,7 +241,8 @@ AirfoilSolution solve_with(const AirfoilProblem& pb, const SteadyAirfoilConfig& 
     hooks.progress(p);
   };
 
-  const solver::ImplicitOptions steady_io = implicit_options(cfg, cfg.cfl_ramp);
+  solver::ImplicitOptions steady_io = implicit_options(cfg, cfg.cfl_ramp);
+  steady_io.block_line_axis = pb.line_axes;
   for (Index it = 0; it < cfg.max_iterations; ++it) {
     if (hooks.stop != nullptr && *hooks.stop != 0) {
       r.stop = StopReason::interrupted;
@@ -282,7 +305,8 @@ AirfoilSolution solve_with(const AirfoilProblem& pb, const SteadyAirfoilConfig& 
     dto.dt = cfg.unsteady_dt;
     dto.max_inner = cfg.unsteady_max_inner;
     dto.l2_drop_orders = cfg.unsteady_drop_orders;
-    const solver::ImplicitOptions io = implicit_options(cfg, cfg.unsteady_cfl_ramp);  // ramped within every step
+    solver::ImplicitOptions io = implicit_options(cfg, cfg.unsteady_cfl_ramp);  // ramped within every step
+    io.block_line_axis = pb.line_axes;
     const auto tu = clock::now();
     s.start_physical_time();
     Index total = 0;

@@ -144,7 +144,10 @@ void write_plot3d(std::ostream& out, const std::vector<mesh::StructuredGrid<D>>&
   if (format.encoding == Plot3dEncoding::ascii) {
     std::string s = std::to_string(nb) + "\n";
     for (const auto& n : dims) {
-      for (int d = 0; d < D; ++d) s += (d ? " " : "") + std::to_string(n[static_cast<std::size_t>(d)]);
+      for (int d = 0; d < D; ++d) {
+        if (d) s += ' ';
+        s += std::to_string(n[static_cast<std::size_t>(d)]);  // (not "x" + string&&: g++ 12 warns -Wrestrict)
+      }
       s += "\n";
     }
     out << s;

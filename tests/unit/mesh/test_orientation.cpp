@@ -1,7 +1,9 @@
 // Oriented block interfaces (mesh/orientation.hpp): every permutation and reversal of the index
 // axes, 2D and 3D. A grid split into blocks that are then re-indexed (mesh::reorient) stays valid,
 // and its halo exchange fills every ghost with the value of the cell it stands for in the single
-// block, the per-cell reference (exchange_halos) and the strided one (HaloExchange) bit for bit.
+// block, the per-cell reference (exchange_halos) and the strided one (HaloExchange) bit for bit;
+// connect_blocks finds the same interfaces from the nodes alone, and splits a one-block C-grid at
+// the ends of its wake cut.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -11,6 +13,8 @@
 #include <vector>
 
 #include "hilde/mesh/block_topology.hpp"
+#include "hilde/mesh/connect.hpp"
+#include "hilde/mesh/metrics.hpp"
 #include "hilde/parallel/block_partition.hpp"
 #include "hilde/parallel/communicator.hpp"
 #include "hilde/solver/halo.hpp"
@@ -262,4 +266,102 @@ TEST_CASE("wall_normal_axes: off each block's wall, carried through rotated bloc
   for (const auto& g : mirrored.blocks) CHECK(mesh::right_handed(g));
   CHECK_NOTHROW(mirrored.validate());
   CHECK(mesh::make_right_handed(mirrored).empty());
+}
+
+TEST_CASE("connect_blocks finds the interfaces of rotated blocks from their nodes alone", "[mesh][orientation][connect]") {
+  const auto all = all_orientations<2>();
+  const Oriented<2> og(testing::ellipse_blocks(24, 12, {2, 2}), {24, 12}, {true, false}, {all[0], all[5], all[3], all[6]});
+  auto c = mesh::connect_blocks<2>(og.grid.blocks);
+  CHECK(c.splits == 0);
+  REQUIRE(c.grid.size() == 4);
+  int interfaces = 0;
+  for (int b = 0; b < 4; ++b)
+    for (int a = 0; a < 2; ++a)
+      for (mesh::Side s : {mesh::Side::low, mesh::Side::high}) {
+        const auto& want = og.grid.sides[std::size_t(b)](a, s);
+        const auto& got = c.grid.sides[std::size_t(b)](a, s);
+        CHECK(got.is_interface() == want.is_interface());
+        if (!want.is_interface()) continue;
+        ++interfaces;
+        CHECK(got.neighbour == want.neighbour);
+        CHECK(got.orientation == want.orientation);
+      }
+  CHECK(interfaces == 12);  // per block: both sides along i (seam or inner cut) and one along j
+  CHECK(c.boundaries.size() == 4);
+  CHECK(mesh::name_body_and_far_field(c, mesh::SideKind::slip_wall) == 2);
+  for (int b = 0; b < 4; ++b)
+    for (int a = 0; a < 2; ++a)
+      for (mesh::Side s : {mesh::Side::low, mesh::Side::high})
+        CHECK(c.grid.sides[std::size_t(b)](a, s).kind == og.grid.sides[std::size_t(b)](a, s).kind);
+}
+
+TEST_CASE("connect_blocks splits a one-block C-grid at the ends of its wake cut", "[mesh][connect]") {
+  const Index nw = 8, nb = 32, nj = 12;
+  auto c = mesh::connect_blocks<2>({testing::ellipse_cgrid(nw, nb, nj)});
+  CHECK(c.splits == 2);
+  REQUIRE(c.grid.size() == 3);
+  CHECK(c.source == std::vector<int>{0, 0, 0});
+  CHECK(c.grid.origin[1][0] == nw);
+  CHECK(c.grid.origin[2][0] == nw + nb);
+  // the wake cut: the lower wake's j = 0 meets the upper wake's j = 0, both indices turned back
+  const auto& cut = c.grid.sides[0](1, mesh::Side::low);
+  REQUIRE(cut.is_interface());
+  CHECK(cut.neighbour == 2);
+  CHECK(cut.orientation.axis == std::array<int, 3>{0, 1, 2});
+  CHECK(cut.orientation.reversed == std::array<bool, 3>{true, true, false});
+  CHECK(c.grid.sides[0](0, mesh::Side::high).neighbour == 1);  // the two cuts made by the split
+  CHECK(c.grid.sides[1](0, mesh::Side::high).neighbour == 2);
+  CHECK(c.grid.sides[1](0, mesh::Side::high).orientation.aligned());
+  CHECK(c.boundaries.size() == 6);
+  CHECK(mesh::name_body_and_far_field(c, mesh::SideKind::no_slip_wall) == 2);
+  CHECK(c.grid.sides[1](1, mesh::Side::low).kind == mesh::SideKind::no_slip_wall);  // the ellipse
+  int far = 0;
+  for (const auto& b : c.boundaries) far += c.grid.sides[std::size_t(b.block)](b.axis, b.side).kind == mesh::SideKind::far_field;
+  CHECK(far == 5);
+  for (const auto& g : c.grid.blocks) CHECK_NOTHROW(mesh::CurvilinearGeometry<2>(g));  // right-handed, unfolded
+  // the halo across the cut holds the cells on the other side of it
+  const parallel::BlockPartition part(std::vector<int>(3, 0), 0, 1);
+  solver::HaloExchange<2> halo(c.grid, part);
+  std::vector<solver::BlockField<2>> x;
+  for (const auto& g : c.grid.blocks) {
+    const mesh::CurvilinearGeometry<2> geo(g);
+    x.emplace_back(g.cells(), 3, 2);
+    field::for_each_cell<2>(g.cells(), [&](const std::array<Index, 2>& i) {
+      Eigen::Map<Eigen::Vector2d>(x.back().cell(i)) = geo.centroid(i);
+    });
+  }
+  parallel::SerialCommunicator comm;
+  halo(x, comm);
+  for (Index i = 0; i < nw; ++i) {
+    const Eigen::Map<const Eigen::Vector2d> inside(x[0].cell({i, 0})), ghost(x[0].cell({i, -1}));
+    CHECK(inside[1] < 0);
+    CHECK(ghost[1] == -inside[1]);  // the grid is mirror-symmetric about the cut
+    CHECK(ghost[0] == inside[0]);
+  }
+}
+
+TEST_CASE("connect_blocks splits a side that faces two blocks; unclosed boundaries are refused", "[mesh][connect][input]") {
+  // the O-grid's inner half as one block round the body, the outer half in two blocks
+  const auto g = testing::ellipse_ogrid(24, 12);
+  std::vector<mesh::StructuredGrid<2>> blocks{mesh::detail::piece<2>(g, 1, 0, 6)};
+  const auto outer = mesh::detail::piece<2>(g, 1, 6, 12);
+  blocks.push_back(mesh::detail::piece<2>(outer, 0, 0, 10));
+  blocks.push_back(mesh::detail::piece<2>(outer, 0, 10, 24));
+  auto c = mesh::connect_blocks<2>(blocks);
+  CHECK(c.splits == 1);
+  REQUIRE(c.grid.size() == 4);
+  CHECK(c.source == std::vector<int>{0, 0, 1, 2});
+  CHECK(c.boundaries.size() == 4);  // the ellipse in two pieces, the far field in two
+  CHECK(mesh::name_body_and_far_field(c, mesh::SideKind::slip_wall) == 2);
+  // the outer ring alone: its inner circle is a body too; one piece of it: one curve, no body
+  auto ring = mesh::connect_blocks<2>({outer});
+  CHECK(mesh::name_body_and_far_field(ring, mesh::SideKind::slip_wall) == 2);
+  auto piece = mesh::connect_blocks<2>({blocks[1]});
+  CHECK_THROWS_WITH(mesh::name_body_and_far_field(piece, mesh::SideKind::slip_wall),
+                    Catch::Contains("one closed curve (4 block sides)") && Catch::Contains("no body"));
+  // a boundary side lost: the curve cannot close
+  auto lost = c;
+  lost.boundaries.pop_back();
+  CHECK_THROWS_WITH(mesh::name_body_and_far_field(lost, mesh::SideKind::slip_wall),
+                    Catch::Contains("do not close into curves") && Catch::Contains("ends where no other boundary side begins"));
 }
