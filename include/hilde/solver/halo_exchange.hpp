@@ -9,6 +9,7 @@
 #include <array>
 #include <cstddef>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -159,13 +160,16 @@ class HaloExchange {
   /// translated periodic side get the side's offset added (mesh::SideSpec::offset), so a ghost
   /// cell lies where the periodic image of the neighbour's cell does; other sides are copied.
   void operator()(std::vector<BlockField<D>>& u, C& comm, bool with_corners = false, bool translate = false) {
-    require(m_max_tag <= comm.max_tag(), "HaloExchange: " + std::to_string(m_max_tag) +
-                                             " exceeds the communicator's largest tag");
+    // (checks with the message built only when thrown: this runs several times per iteration)
+    if (m_max_tag > comm.max_tag())
+      throw std::invalid_argument("HaloExchange: " + std::to_string(m_max_tag) + " exceeds the communicator's largest tag");
     const int nv = u.empty() ? 0 : u.front().n_vars();
     const Index g = u.empty() ? 0 : u.front().ghosts();
     for (const auto& f : u) {
-      require(f.n_vars() == nv && f.ghosts() == g, "HaloExchange: the blocks' fields differ in ghost layers or values per cell");
-      require(!translate || f.n_vars() == D, "HaloExchange: translated exchange of a field that does not hold coordinates");
+      if (f.n_vars() != nv || f.ghosts() != g)
+        throw std::invalid_argument("HaloExchange: the blocks' fields differ in ghost layers or values per cell");
+      if (translate && f.n_vars() != D)
+        throw std::invalid_argument("HaloExchange: translated exchange of a field that does not hold coordinates");
     }
     // buffers: receives first, then sends; offsets in Reals
     auto slab_size = [&](const Slab& m) {

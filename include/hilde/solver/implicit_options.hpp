@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -87,9 +88,9 @@ struct ImplicitOptions {
   /// The line axis of global block b (block_line_axis, else line_axis).
   [[nodiscard]] int line_axis_of(int b) const {
     if (block_line_axis.empty()) return line_axis;
-    require(b >= 0 && std::size_t(b) < block_line_axis.size(),
-            "ImplicitOptions: block_line_axis has " + std::to_string(block_line_axis.size()) + " entries, none for block " +
-                std::to_string(b));
+    if (b < 0 || std::size_t(b) >= block_line_axis.size())  // (the message is built only when thrown)
+      throw std::invalid_argument("ImplicitOptions: block_line_axis has " + std::to_string(block_line_axis.size()) +
+                                  " entries, none for block " + std::to_string(b));
     return block_line_axis[std::size_t(b)];
   }
 

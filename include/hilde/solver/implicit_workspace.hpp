@@ -11,6 +11,8 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -173,9 +175,9 @@ struct ImplicitWorkspace {
   template <class C>
   void relax(BlockSet<D, C>& bs, const std::vector<Field>& u, const Gas& gas, const ImplicitOptions& io) {
     using CellIndex = std::array<Index, D>;
-    require(io.block_line_axis.empty() || io.block_line_axis.size() == std::size_t(bs.blocks()),
-            "ImplicitOptions: block_line_axis has " + std::to_string(io.block_line_axis.size()) +
-                " entries for a grid of " + std::to_string(bs.blocks()) + " blocks");
+    if (!io.block_line_axis.empty() && io.block_line_axis.size() != std::size_t(bs.blocks()))
+      throw std::invalid_argument("ImplicitOptions: block_line_axis has " + std::to_string(io.block_line_axis.size()) +
+                                  " entries for a grid of " + std::to_string(bs.blocks()) + " blocks");
     for (int sweep = 0; sweep < io.sweeps; ++sweep)
       for (bool forward : {true, false}) {
         bs.exchange(dq);  // the neighbours' latest dQ; physical ghosts stay zero
