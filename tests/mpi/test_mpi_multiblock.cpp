@@ -27,6 +27,7 @@
 #include "hilde/solver/halo_exchange.hpp"
 #include "hilde/solver/multiblock_solver.hpp"
 #include "support/ellipse_ogrid.hpp"
+#include "support/orientations.hpp"
 
 #if defined(HILDE_USE_OPENMP) && defined(_OPENMP)
 #include <omp.h>
@@ -86,12 +87,7 @@ TEST_CASE("distributed halo exchange fills the ghosts of the serial one bitwise"
   const bool oriented = GENERATE(false, true);
   auto mb = testing::ellipse_blocks(size.first, size.second, {4, 2});
   if (oriented)
-    for (int b = 0; b < mb.size(); ++b) {
-      mesh::Orientation o;
-      if (b / 4) o.axis = {1, 0, 2};
-      o.reversed = {(b & 1) != 0, (b & 2) != 0, false};
-      mesh::reorient<2>(mb, b, o);
-    }
+    for (int b = 0; b < mb.size(); ++b) mesh::reorient<2>(mb, b, testing::all_orientations<2>()[std::size_t(b)]);
   mb.validate();
   Fields global;
   for (int b = 0; b < mb.size(); ++b) {

@@ -9,6 +9,7 @@
 #include "hilde/reconstruction/weno5.hpp"
 #include "hilde/solver/multiblock_solver.hpp"
 #include "support/ellipse_ogrid.hpp"
+#include "support/orientations.hpp"
 
 using namespace hilde;
 
@@ -117,13 +118,7 @@ TEST_CASE("rotated blocks: the implicit iteration of the aligned split, the same
   // after 400 iterations against 9e-15), with two sweeps as fast as the aligned split
   auto rotated = [](const std::array<int, 4>& quarters) {
     auto g = ellipse_blocks(48, 24, {2, 2});
-    for (int b = 0; b < 4; ++b) {
-      const int q = quarters[std::size_t(b)];
-      mesh::Orientation o;
-      if (q % 2) o.axis = {1, 0, 2};
-      o.reversed = {q == 2 || q == 3, q == 1 || q == 2, false};
-      mesh::reorient<2>(g, b, o);
-    }
+    for (int b = 0; b < 4; ++b) mesh::reorient<2>(g, b, testing::quarter_turn(quarters[std::size_t(b)]));
     return g;
   };
   auto run = [](mesh::MultiBlockGrid<2> g, int iterations, int sweeps, std::vector<Real>& l2) {

@@ -14,6 +14,7 @@
 #include "steady_airfoil/steady_airfoil.hpp"
 #include "support/driver_files.hpp"
 #include "support/ellipse_ogrid.hpp"
+#include "support/orientations.hpp"
 
 using namespace hilde;
 namespace ex = hilde::examples;
@@ -62,12 +63,8 @@ TEST_CASE("steady_airfoil: a user's one-block C-grid and the same blocks rotated
   CHECK(named);
   // the same pieces, the lower wake turned by 180 deg and the upper by 90 deg: the same flow
   mesh::MultiBlockGrid<2> pieces = mesh::connect_blocks<2>({c_grid}).grid;
-  mesh::Orientation half, quarter;
-  half.reversed = {true, true, false};
-  quarter.axis = {1, 0, 2};
-  quarter.reversed = {true, false, false};
-  mesh::reorient<2>(pieces, 0, half);
-  mesh::reorient<2>(pieces, 2, quarter);
+  mesh::reorient<2>(pieces, 0, testing::quarter_turn(2));
+  mesh::reorient<2>(pieces, 2, testing::quarter_turn(3));
   const auto r2 = run("cgrid_rotated", pieces.blocks, 2.0);
   INFO("rotated pieces: " << r2.drop_orders << " orders in " << r2.iterations << " iterations, cl " << r2.cl);
   CHECK(r2.stop == ex::StopReason::converged);

@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <array>
-#include <numeric>
 #include <string>
 #include <vector>
 
@@ -20,29 +19,12 @@
 #include "hilde/solver/halo.hpp"
 #include "hilde/solver/halo_exchange.hpp"
 #include "support/ellipse_ogrid.hpp"
+#include "support/orientations.hpp"
 
 using namespace hilde;
+using testing::all_orientations;
 
 namespace {
-
-/// All 2^D D! orientations of D axes.
-template <int D>
-std::vector<mesh::Orientation> all_orientations() {
-  std::vector<mesh::Orientation> out;
-  std::array<int, D> perm{};
-  std::iota(perm.begin(), perm.end(), 0);
-  do {
-    for (int flips = 0; flips < (1 << D); ++flips) {
-      mesh::Orientation o;
-      for (int t = 0; t < D; ++t) {
-        o.axis[std::size_t(t)] = perm[std::size_t(t)];
-        o.reversed[std::size_t(t)] = ((flips >> t) & 1) != 0;
-      }
-      out.push_back(o);
-    }
-  } while (std::next_permutation(perm.begin(), perm.end()));
-  return out;
-}
 
 /// A split grid with every block re-indexed, and per block what it was: the first global cell of its
 /// part, its cells before and its orientation, so any cell index of it (ghosts too) has a global cell.

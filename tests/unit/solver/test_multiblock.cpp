@@ -14,6 +14,7 @@
 #include "hilde/solver/curvilinear_boundary.hpp"
 #include "hilde/solver/halo.hpp"
 #include "hilde/solver/residual.hpp"
+#include "support/orientations.hpp"
 
 using namespace hilde;
 using G2 = gas::IdealGas<2>;
@@ -133,10 +134,7 @@ TEST_CASE("the 4 x 2 split with its blocks rotated gives the single block's resi
     auto rotated = mesh::split_block<2>(g, annulus_sides(), {4, 2});
     std::vector<mesh::Orientation> orient;
     for (int b = 0; b < rotated.size(); ++b) {
-      mesh::Orientation o;
-      const int quarter = (b + variant) % 4;  // 0, 90, 180, 270 deg
-      if (quarter % 2) o.axis = {1, 0, 2};
-      o.reversed = {quarter == 2 || quarter == 3, quarter == 1 || quarter == 2, false};
+      const mesh::Orientation o = testing::quarter_turn((b + variant) % 4);
       orient.push_back(o);
       mesh::reorient<2>(rotated, b, o);
       REQUIRE(mesh::right_handed(rotated.blocks[std::size_t(b)]));
