@@ -58,9 +58,13 @@ TEST_CASE("steady_airfoil: a user's one-block C-grid and the same blocks rotated
   CHECK(c2.blocks == 3);
   CHECK(c2.cells == (16 + 64 + 16) * 24);
   CHECK(c2.chord == Approx(1.0).epsilon(1e-12));
-  bool named = false;
-  for (const auto& m : said) named = named || m.find("1 block(s) in the file, 3 after splitting") != std::string::npos;
+  bool named = false, counted = false;
+  for (const auto& m : said) {
+    named = named || m.find("1 block(s) in the file, 3 after splitting") != std::string::npos;
+    counted = counted || m.rfind("3 blocks, 2304 cells;", 0) == 0;
+  }
   CHECK(named);
+  CHECK(counted);
   // the same pieces, the lower wake turned by 180 deg and the upper by 90 deg: the same flow
   mesh::MultiBlockGrid<2> pieces = mesh::connect_blocks<2>({c_grid}).grid;
   mesh::reorient<2>(pieces, 0, testing::quarter_turn(2));

@@ -177,11 +177,11 @@ SteadyAirfoilResult run_steady_airfoil(const SteadyAirfoilConfig& cfg, const Air
   const auto t0 = std::chrono::steady_clock::now();
   const detail::AirfoilProblem pb = detail::make_airfoil_problem(cfg, hooks);
   const double grid_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  say(hooks, fmt::format("{} blocks ({} x {}), {} cells; {}, CFL {}, M = {}, alpha = {} deg; chord {:.6g}, moment "
+  const std::string split = pb.ni > 0 ? fmt::format(" ({} x {})", cfg.blocks[0], cfg.blocks[1]) : std::string();
+  say(hooks, fmt::format("{} blocks{}, {} cells; {}, CFL {}, M = {}, alpha = {} deg; chord {:.6g}, moment "
                          "about ({:.4g}, {:.4g})",
-                         cfg.blocks[0] * cfg.blocks[1], cfg.blocks[0], cfg.blocks[1], (pb.ni - 1) * (pb.nj - 1),
-                         airfoil_scheme_label(cfg.scheme), cfg.cfl, cfg.mach, cfg.alpha_deg, pb.chord, pb.x_ref,
-                         pb.y_ref));
+                         pb.grid.size(), split, detail::cells_of(pb.grid), airfoil_scheme_label(cfg.scheme), cfg.cfl,
+                         cfg.mach, cfg.alpha_deg, pb.chord, pb.x_ref, pb.y_ref));
   detail::AirfoilSolution sol;
   switch (cfg.scheme) {
     case AirfoilScheme::weno5_lde:
