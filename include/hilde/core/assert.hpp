@@ -12,4 +12,11 @@ inline void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument(what);
 }
 
+/// The same for a literal message: no std::string is made unless it throws (a check in a loop
+/// costs a comparison). A message built by concatenation is built before the call whatever `ok`
+/// is: in a loop, test the condition first.
+inline void require(bool ok, const char* what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+
 }  // namespace hilde
