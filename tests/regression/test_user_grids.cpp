@@ -104,4 +104,14 @@ TEST_CASE("steady_airfoil: a multi-block grid file refuses grid.blocks and a gri
       write_case("box.toml", "[geometry]\ngrid_file = \"" + box_file + "\"\n[output]\nevery = 0\n"));
   bc.directory.clear();
   CHECK_THROWS_WITH(ex::run_steady_airfoil(bc), Catch::Contains(box_file) && Catch::Contains("no body inside the far field"));
+  // an O-grid whose seam is off by 1e-6: not taken for an O-grid, and the message says why
+  auto o = testing::ellipse_ogrid(32, 12);
+  for (Index j = 0; j <= 12; ++j) o.set_node({32, j}, o.node({32, j}) + Eigen::Vector2d(0, 1e-6));
+  const std::string o_file = (scratch() / "ogrid_open_seam.xyz").string();
+  io::write_plot3d<2>(o_file, o);
+  auto oc = ex::load_steady_airfoil_case(
+      write_case("ogrid_open_seam.toml", "[geometry]\ngrid_file = \"" + o_file + "\"\n[output]\nevery = 0\n"));
+  oc.directory.clear();
+  CHECK_THROWS_WITH(ex::run_steady_airfoil(oc), Catch::Contains("no body inside the far field") &&
+                                                    Catch::Contains("i = 0 and i = ni-1 differ by up to 1e-06"));
 }

@@ -4,6 +4,7 @@
 // folder it is the library lco2d links, so the main job builds without steady_airfoil's Euler
 // configurations. Non-generic (docs/contributing.md, "Edges stay non-generic").
 #include <algorithm>
+#include <array>
 #include <fmt/format.h>
 
 #include <cmath>
@@ -109,13 +110,20 @@ mesh::BlockSides<2> ogrid_sides(bool rans) {
   return mesh::o_grid_sides(rans ? mesh::SideKind::no_slip_wall : mesh::SideKind::slip_wall);
 }
 
-/// One block whose nodes i = 0 and i = ni - 1 coincide: the O-grid of the file format's first form.
-bool is_o_grid(const mesh::StructuredGrid<2>& grid) {
+/// The largest distance between the nodes i = 0 and i = ni - 1 of a block, and the largest wall
+/// interval: an O-grid's seam coincides to 1e-9 of that.
+std::array<Real, 2> seam_gap(const mesh::StructuredGrid<2>& grid) {
   const Index ni = grid.nodes(0), nj = grid.nodes(1);
   Real gap = 0, size = 0;
   for (Index j = 0; j < nj; ++j) gap = std::max(gap, (grid.node({0, j}) - grid.node({ni - 1, j})).norm());
   for (Index i = 0; i + 1 < ni; ++i) size = std::max(size, (grid.node({i + 1, 0}) - grid.node({i, 0})).norm());
-  return gap <= 1e-9 * std::max(size, Real(1e-300));
+  return {gap, std::max(size, Real(1e-300))};
+}
+
+/// One block whose nodes i = 0 and i = ni - 1 coincide: the O-grid of the file format's first form.
+bool is_o_grid(const mesh::StructuredGrid<2>& grid) {
+  const auto [gap, size] = seam_gap(grid);
+  return gap <= 1e-9 * size;
 }
 
 void set_reference(detail::AirfoilProblem& pb, const SteadyAirfoilConfig& cfg, const Eigen::Vector2d& le,
@@ -145,12 +153,19 @@ detail::AirfoilProblem multiblock_problem(const SteadyAirfoilConfig& cfg, std::v
   raw.blocks = std::move(blocks);
   raw.sides.resize(raw.blocks.size());
   const auto mirrored = mesh::make_right_handed(raw);
+  const std::array<Real, 2> single_seam = raw.blocks.size() == 1 ? seam_gap(raw.blocks.front()) : std::array<Real, 2>{0, 0};
   mesh::Connection<2> c;
   try {
     c = mesh::connect_blocks<2>(std::move(raw.blocks));
     mesh::name_body_and_far_field(c, cfg.viscous() ? mesh::SideKind::no_slip_wall : mesh::SideKind::slip_wall);
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(fmt::format("{}: {}", cfg.grid_file, e.what()));
+    // one block whose i = 0 and i = ni - 1 lines nearly meet: most likely an O-grid with a seam that is off
+    std::string hint;
+    if (single_seam[1] > 0 && single_seam[0] < 0.1 * single_seam[1])
+      hint = fmt::format(" (if this is an O-grid: its nodes i = 0 and i = ni-1 differ by up to {:.3g}, more than 1e-9 "
+                         "of the largest wall interval {:.3g}, so the seam was not taken for one)",
+                         single_seam[0], single_seam[1]);
+    throw std::invalid_argument(fmt::format("{}: {}{}", cfg.grid_file, e.what(), hint));
   }
   Index cells = 0;
   Eigen::Vector2d te(-std::numeric_limits<Real>::infinity(), 0), le = te;
