@@ -35,10 +35,22 @@ TEST_CASE("multi-block split reproduces the single-block history bitwise", "[reg
     });
   }
   CHECK(diff == 0.0);
+  // the forces: integrated block by block and the blocks' sums added (one reduction), so the split
+  // adds the same face loads in another grouping (round-off); with one block they are the sums of
+  // the gathered surface bit for bit
   const auto f1 = one.forces(), f8 = eight.forces();
-  CHECK(f1.cl == f8.cl);
-  CHECK(f1.cd == f8.cd);
-  CHECK(f1.cm == f8.cm);
+  INFO("split - whole: cl " << f8.cl - f1.cl << ", cd " << f8.cd - f1.cd << ", cm " << f8.cm - f1.cm);
+  CHECK(std::abs(f1.cl - f8.cl) < 1e-15);
+  CHECK(std::abs(f1.cd - f8.cd) < 1e-15);
+  CHECK(std::abs(f1.cm - f8.cm) < 1e-15);
+  const auto& fs = one.free_stream();
+  const auto g1 = solver::integrate_forces(one.surface(), fs.rho, fs.u, fs.p);
+  CHECK(g1.cl == f1.cl);
+  CHECK(g1.cd == f1.cd);
+  CHECK(g1.cm == f1.cm);
+  const auto g8 = solver::integrate_forces(eight.surface(), fs.rho, fs.u, fs.p);
+  CHECK(g8.cl == g1.cl);  // the gathered surface is the same in both, face by face
+  CHECK(g8.cm == g1.cm);
 }
 
 TEST_CASE("symmetric flow has zero lift and moment; the residual falls with local time steps",

@@ -85,7 +85,7 @@ class MultiBlockSolver {
       : m_options(checked(options, gas, free_stream)),
         m_blocks(std::move(grid), ghosts, std::move(comm)),
         m_gas(gas), m_recon(recon), m_flux(flux), m_scheme(scheme), m_free_stream(free_stream),
-        m_physics(std::move(physics)) {
+        m_physics(std::move(physics)), m_wall_span(D == 3 ? wall_span(m_blocks.grid()) : 1.0) {
     // every check sees the same global data on every rank, so all ranks throw together
     m_kernels.far_field.free_stream = free_stream;
     m_u = m_blocks.make_fields(ghosts, n_vars);
@@ -376,10 +376,9 @@ class MultiBlockSolver {
 
   /// Pressure (and, viscous, shear) force and moment on the walls; moment about (x_ref, y_ref), nose-up positive;
   /// lift and drag relative to the free-stream direction. Collective; the same on every rank.
-  /// 3D: over the reference area chord x span, the span the z extent of the walls (wall_span).
+  /// 3D: over chord x the z extent of the walls (wall_span). Block by block, one reduction (wall_forces).
   [[nodiscard]] ForceCoefficients forces(Real chord = 1, Real x_ref = 0.25, Real y_ref = 0) const {
-    const Real span = D == 3 ? wall_span(grid()) : 1.0;
-    return integrate_forces(surface(), m_free_stream.rho, m_free_stream.u, m_free_stream.p, chord, x_ref, y_ref, span);
+    return wall_forces(m_blocks, m_u, m_gas, m_free_stream, m_physics, chord, x_ref, y_ref, m_wall_span);
   }
 
  private:
@@ -476,6 +475,7 @@ class MultiBlockSolver {
   [[no_unique_address]] T m_scheme;
   Primitive m_free_stream;
   P m_physics;
+  Real m_wall_span = 1;  ///< the reference span of the forces (3D: wall_span of the grid; 2D: 1)
   BoundaryKernels<D, S> m_kernels;
   State m_u, m_last_good;
   State m_source;  ///< set_source: per local block, per unit volume (empty: none)

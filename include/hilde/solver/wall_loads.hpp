@@ -1,7 +1,9 @@
 // Wall loads of a multi-block flow: the surface data of every wall face (position, normal, area,
 // pressure and c_p from the first cell, wall shear on no-slip walls of viscous runs) gathered in
-// global block order, and the integrated force and moment coefficients. Operators over a BlockSet
-// and its fields (solver/block_set.hpp); MultiBlockSolver::surface and ::forces call them.
+// global block order (wall_surface, for output), and the force and moment coefficients integrated
+// block by block with one small reduction (wall_forces, every inner iteration of a coupled run).
+// Operators over a BlockSet and its fields (solver/block_set.hpp); MultiBlockSolver::surface and
+// ::forces call them; integrate_forces does the same sums on a surface already gathered.
 #pragma once
 
 #include <Eigen/Core>
@@ -42,67 +44,123 @@ struct SurfacePoint {
   Real z = 0, nz = 0, tau_z = 0;
 };
 
+namespace detail {
+
+/// Calls f(point) for every wall face of the local block l (slip and no-slip wall sides, the cells
+/// of each side with the last axis fastest): position, unit normal into the fluid, area, pressure
+/// and c_p from the first cell, wall shear on no-slip walls of viscous physics. The one evaluation
+/// behind wall_surface and wall_forces, so both see the same numbers bit for bit.
+template <int D, class C, class Gas, class Physics, class F>
+void for_each_wall_face(const BlockSet<D, C>& bs, int l, const field::BlockField<D>& u, const Gas& gas,
+                        const typename Gas::Primitive& free_stream, const Physics& physics, F&& f) {
+  using Vector = Eigen::Matrix<Real, D, 1>;
+  using Conserved = typename Gas::Conserved;
+  using CellIndex = std::array<Index, D>;
+  const int b = bs.global_id(l);
+  const auto& geo = bs.geometry(l);
+  const auto& sides = bs.grid().sides[std::size_t(b)];
+  const Real q_inf = 0.5 * free_stream.rho * free_stream.u.squaredNorm();
+  for (int a = 0; a < D; ++a)
+    for (mesh::Side s : {mesh::Side::low, mesh::Side::high}) {
+      if (!BlockSet<D, C>::is_wall(sides(a, s).kind)) continue;
+      CellIndex ext = geo.cells();
+      ext[a] = 1;  // the cells of the side, visited with the last axis fastest
+      Index k = 0;
+      field::for_each_cell<D>(ext, [&](const CellIndex& side_cell) {
+        CellIndex c = side_cell, fi = side_cell;
+        c[a] = s == mesh::Side::low ? 0 : geo.cells()[a] - 1;
+        fi[a] = s == mesh::Side::low ? 0 : geo.cells()[a];
+        const auto& face = geo.face(a, fi);
+        const Vector xm = geo.face_centre(a, fi);
+        const Real sign = s == mesh::Side::low ? 1.0 : -1.0;  // into the fluid
+        const Real area = face.area();
+        const auto w = gas.to_primitive(Conserved(Eigen::Map<const Conserved>(u.cell(c))));
+        const Vector nh = sign * face.normal / area;
+        Vector tau = Vector::Zero();
+        Real cf = 0;
+        if constexpr (Physics::viscous) {
+          if (sides(a, s).kind == mesh::SideKind::no_slip_wall) {
+            const auto& tr = physics.transport;
+            const Real mu = tr.viscosity(tr.temperature(w.rho, w.p));
+            const Real dist = (geo.centroid(c) - xm).dot(nh);
+            const Vector uw = geo.face_velocity(a, fi);
+            Vector ut = w.u - uw;
+            ut -= ut.dot(nh) * nh;
+            tau = mu * ut / dist / q_inf;
+            const Vector e = free_stream.u.normalized();
+            cf = (ut.dot(e) >= 0 ? 1.0 : -1.0) * tau.norm();
+          }
+        }
+        SurfacePoint sp;
+        sp.x = xm[0];
+        sp.y = xm[1];
+        sp.nx = nh[0];
+        sp.ny = nh[1];
+        sp.tau_x = tau[0];
+        sp.tau_y = tau[1];
+        if constexpr (D == 3) {
+          sp.z = xm[2];
+          sp.nz = nh[2];
+          sp.tau_z = tau[2];
+        }
+        sp.area = area;
+        sp.p = w.p;
+        sp.cp = (w.p - free_stream.p) / q_inf;
+        sp.block = b;
+        sp.index = k++;
+        sp.cf = cf;
+        f(sp);
+      });
+    }
+}
+
+/// The force (x, y, z) and the z moment about (x_ref, y_ref) of one wall face, in units of the
+/// pressure (not yet coefficients): the pressure pushes against the normal into the fluid, the
+/// shear (over q_inf) drags along the flow.
+inline std::array<Real, 4> face_load(const SurfacePoint& p, Real fs_p, Real q_inf, Real x_ref, Real y_ref) {
+  const Real fx = -(p.p - fs_p) * p.nx * p.area + q_inf * p.tau_x * p.area,
+             fy = -(p.p - fs_p) * p.ny * p.area + q_inf * p.tau_y * p.area,
+             fz = -(p.p - fs_p) * p.nz * p.area + q_inf * p.tau_z * p.area;
+  return {fx, fy, fz, (p.x - x_ref) * fy - (p.y - y_ref) * fx};
+}
+
+/// The coefficients of summed face loads (fx, fy, fz, mz) for the free stream (fs_rho, fs_u).
+template <class Velocity>
+ForceCoefficients coefficients_of(const std::array<Real, 4>& sum, Real fs_rho, const Velocity& fs_u, Real chord,
+                                  Real span) {
+  ForceCoefficients c;
+  const Real q_inf = 0.5 * fs_rho * fs_u.squaredNorm();
+  c.cx = sum[0] / (q_inf * chord * span);
+  c.cy = sum[1] / (q_inf * chord * span);
+  c.cz = sum[2] / (q_inf * chord * span);
+  const Real alpha = std::atan2(fs_u[1], fs_u[0]);
+  c.cd = c.cx * std::cos(alpha) + c.cy * std::sin(alpha);
+  c.cl = -c.cx * std::sin(alpha) + c.cy * std::cos(alpha);
+  c.cm = -sum[3] / (q_inf * chord * chord * span);  // counter-clockwise z-moment is nose-down
+  return c;
+}
+
+}  // namespace detail
+
 /// Wall faces of every block side of kind slip_wall or no_slip_wall (2D and 3D), pressure taken
 /// in the first cell (first-order extrapolation to the wall). Collective: every rank gets the
-/// whole surface, in global block order, the same values as one process would get.
+/// whole surface, in global block order, the same values as one process would get. For output
+/// (surface files); the loads of an iteration are wall_forces (no surface is gathered there).
 /// \param physics Euler, NavierStokes or Rans (solver/physics.hpp): the shear needs its transport
 template <int D, class C, class Gas, class Physics>
 std::vector<SurfacePoint> wall_surface(const BlockSet<D, C>& bs, const std::vector<field::BlockField<D>>& u,
                                        const Gas& gas, const typename Gas::Primitive& free_stream,
                                        const Physics& physics) {
   static_assert(D == 2 || D == 3, "wall_surface(): 2D and 3D grids");
-  using Vector = Eigen::Matrix<Real, D, 1>;
-  using Conserved = typename Gas::Conserved;
-  using CellIndex = std::array<Index, D>;
-  // x (D), n (D), area, p, cp, block, index, tau (D), cf: in 2D the order of SurfacePoint
-  constexpr int fields = 3 * D + 6;
+  // x, y, z, nx, ny, nz, area, p, cp, block, index, tau_x, tau_y, tau_z, cf
+  constexpr int fields = 15;
   std::vector<Real> mine;
-  const Real q_inf = 0.5 * free_stream.rho * free_stream.u.squaredNorm();
-  for (int l = 0; l < bs.local_blocks(); ++l) {
-    const int b = bs.global_id(l);
-    const auto& geo = bs.geometry(l);
-    const auto& sides = bs.grid().sides[std::size_t(b)];
-    for (int a = 0; a < D; ++a)
-      for (mesh::Side s : {mesh::Side::low, mesh::Side::high}) {
-        if (!BlockSet<D, C>::is_wall(sides(a, s).kind)) continue;
-        CellIndex ext = geo.cells();
-        ext[a] = 1;  // the cells of the side, visited with the last axis fastest
-        Index k = 0;
-        field::for_each_cell<D>(ext, [&](const CellIndex& side_cell) {
-          CellIndex c = side_cell, f = side_cell;
-          c[a] = s == mesh::Side::low ? 0 : geo.cells()[a] - 1;
-          f[a] = s == mesh::Side::low ? 0 : geo.cells()[a];
-          const auto& face = geo.face(a, f);
-          const Vector xm = geo.face_centre(a, f);
-          const Real sign = s == mesh::Side::low ? 1.0 : -1.0;  // into the fluid
-          const Real area = face.area();
-          const auto w = gas.to_primitive(Conserved(Eigen::Map<const Conserved>(u[std::size_t(l)].cell(c))));
-          const Real p = w.p;
-          const Vector nh = sign * face.normal / area;
-          Vector tau = Vector::Zero();
-          Real cf = 0;
-          if constexpr (Physics::viscous) {
-            if (sides(a, s).kind == mesh::SideKind::no_slip_wall) {
-              const auto& tr = physics.transport;
-              const Real mu = tr.viscosity(tr.temperature(w.rho, w.p));
-              const Real dist = (geo.centroid(c) - xm).dot(nh);
-              const Vector uw = geo.face_velocity(a, f);
-              Vector ut = w.u - uw;
-              ut -= ut.dot(nh) * nh;
-              tau = mu * ut / dist / q_inf;
-              const Vector e = free_stream.u.normalized();
-              cf = (ut.dot(e) >= 0 ? 1.0 : -1.0) * tau.norm();
-            }
-          }
-          for (int d = 0; d < D; ++d) mine.push_back(xm[d]);
-          for (int d = 0; d < D; ++d) mine.push_back(nh[d]);
-          const Real mid[5] = {area, p, (p - free_stream.p) / q_inf, Real(b), Real(k++)};
-          mine.insert(mine.end(), mid, mid + 5);
-          for (int d = 0; d < D; ++d) mine.push_back(tau[d]);
-          mine.push_back(cf);
-        });
-      }
-  }
+  for (int l = 0; l < bs.local_blocks(); ++l)
+    detail::for_each_wall_face(bs, l, u[std::size_t(l)], gas, free_stream, physics, [&](const SurfacePoint& sp) {
+      const Real v[fields] = {sp.x,  sp.y,  sp.z, sp.nx, sp.ny, sp.nz, sp.area, sp.p,
+                              sp.cp, Real(sp.block), Real(sp.index), sp.tau_x, sp.tau_y, sp.tau_z, sp.cf};
+      mine.insert(mine.end(), v, v + fields);
+    });
   std::vector<int> per_block(std::size_t(bs.blocks()), 0);
   for (int b = 0; b < bs.blocks(); ++b) per_block[std::size_t(b)] = fields * static_cast<int>(bs.wall_faces(b));
   const std::vector<Real> all = bs.gather_by_block(mine, per_block);
@@ -112,24 +170,48 @@ std::vector<SurfacePoint> wall_surface(const BlockSet<D, C>& bs, const std::vect
     SurfacePoint& sp = out[m];
     sp.x = r[0];
     sp.y = r[1];
-    sp.nx = r[D];
-    sp.ny = r[D + 1];
-    if constexpr (D == 3) {
-      sp.z = r[2];
-      sp.nz = r[5];
-    }
-    r += 2 * D;
-    sp.area = r[0];
-    sp.p = r[1];
-    sp.cp = r[2];
-    sp.block = static_cast<int>(r[3]);
-    sp.index = static_cast<Index>(r[4]);
-    sp.tau_x = r[5];
-    sp.tau_y = r[6];
-    if constexpr (D == 3) sp.tau_z = r[7];
-    sp.cf = r[5 + D];
+    sp.z = r[2];
+    sp.nx = r[3];
+    sp.ny = r[4];
+    sp.nz = r[5];
+    sp.area = r[6];
+    sp.p = r[7];
+    sp.cp = r[8];
+    sp.block = static_cast<int>(r[9]);
+    sp.index = static_cast<Index>(r[10]);
+    sp.tau_x = r[11];
+    sp.tau_y = r[12];
+    sp.tau_z = r[13];
+    sp.cf = r[14];
   }
   return out;
+}
+
+/// Pressure (and shear) force and moment coefficients of the walls, as integrate_forces of
+/// wall_surface gives them, without gathering the surface: each local block integrates its wall
+/// faces, and one gather of four numbers per block adds them in global block order (the same on
+/// every rank, for any partition; with one block bit for bit integrate_forces(wall_surface(...))).
+/// Moment about the z axis through (x_ref, y_ref), nose-up positive; reference area chord x span.
+/// Collective.
+template <int D, class C, class Gas, class Physics>
+ForceCoefficients wall_forces(const BlockSet<D, C>& bs, const std::vector<field::BlockField<D>>& u, const Gas& gas,
+                              const typename Gas::Primitive& free_stream, const Physics& physics, Real chord = 1,
+                              Real x_ref = 0.25, Real y_ref = 0, Real span = 1) {
+  static_assert(D == 2 || D == 3, "wall_forces(): 2D and 3D grids");
+  const Real q_inf = 0.5 * free_stream.rho * free_stream.u.squaredNorm();
+  std::vector<Real> mine(std::size_t(4 * bs.local_blocks()), 0.0);
+  for (int l = 0; l < bs.local_blocks(); ++l) {
+    Real* s = mine.data() + 4 * l;
+    detail::for_each_wall_face(bs, l, u[std::size_t(l)], gas, free_stream, physics, [&](const SurfacePoint& sp) {
+      const auto f = detail::face_load(sp, free_stream.p, q_inf, x_ref, y_ref);
+      for (int k = 0; k < 4; ++k) s[k] += f[std::size_t(k)];
+    });
+  }
+  const std::vector<Real> all = bs.gather_by_block(mine, std::vector<int>(std::size_t(bs.blocks()), 4));
+  std::array<Real, 4> sum{};
+  for (std::size_t b = 0; b < all.size() / 4; ++b)
+    for (std::size_t k = 0; k < 4; ++k) sum[k] += all[4 * b + k];
+  return detail::coefficients_of(sum, free_stream.rho, free_stream.u, chord, span);
 }
 
 /// The z extent of the wall nodes of a grid (its slip and no-slip wall sides): the span of an
@@ -167,28 +249,13 @@ template <int D>
 template <class Velocity>
 ForceCoefficients integrate_forces(const std::vector<SurfacePoint>& surface, Real fs_rho, const Velocity& fs_u, Real fs_p,
                                    Real chord = 1, Real x_ref = 0.25, Real y_ref = 0, Real span = 1) {
-  ForceCoefficients c;
   const Real q_inf = 0.5 * fs_rho * fs_u.squaredNorm();
-  Real mz = 0;
+  std::array<Real, 4> sum{};
   for (const auto& p : surface) {
-    // the fluid pushes on the body against the normal that points into the fluid
-    // pressure pushes against the normal; the shear (over q_inf) drags along the flow
-    const Real fx = -(p.p - fs_p) * p.nx * p.area + q_inf * p.tau_x * p.area,
-               fy = -(p.p - fs_p) * p.ny * p.area + q_inf * p.tau_y * p.area,
-               fz = -(p.p - fs_p) * p.nz * p.area + q_inf * p.tau_z * p.area;
-    c.cx += fx;
-    c.cy += fy;
-    c.cz += fz;
-    mz += (p.x - x_ref) * fy - (p.y - y_ref) * fx;
+    const auto f = detail::face_load(p, fs_p, q_inf, x_ref, y_ref);
+    for (std::size_t k = 0; k < 4; ++k) sum[k] += f[k];
   }
-  c.cx /= q_inf * chord * span;
-  c.cy /= q_inf * chord * span;
-  c.cz /= q_inf * chord * span;
-  const Real alpha = std::atan2(fs_u[1], fs_u[0]);
-  c.cd = c.cx * std::cos(alpha) + c.cy * std::sin(alpha);
-  c.cl = -c.cx * std::sin(alpha) + c.cy * std::cos(alpha);
-  c.cm = -mz / (q_inf * chord * chord * span);  // counter-clockwise z-moment is nose-down
-  return c;
+  return detail::coefficients_of(sum, fs_rho, fs_u, chord, span);
 }
 
 }  // namespace hilde::solver
