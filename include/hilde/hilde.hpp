@@ -66,6 +66,7 @@
 #include "hilde/solver/residual_form.hpp"
 #include "hilde/solver/residual_transverse.hpp"
 #include "hilde/structure/concepts.hpp"
+#include "hilde/structure/forced_then_free.hpp"
 #include "hilde/structure/pitch_plunge_2dof.hpp"
 #include "hilde/structure/prescribed_motion.hpp"
 #include "hilde/structure/rigid.hpp"

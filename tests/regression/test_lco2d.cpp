@@ -52,6 +52,38 @@ TEST_CASE("lco2d: N steps + restart + N steps == 2N steps, bit for bit", "[regre
   CHECK(whole.inner_total > 8);
 }
 
+TEST_CASE("lco2d: the forced start-up (startup.steps) follows its pitch, releases the structure, restarts exactly",
+          "[regression][lco2d]") {
+  // 3 forced steps (h = 0, alpha = alpha_0 + 1 deg sin(0.2 t)), then the 2-DOF structure from that
+  // pose; the split run stops at the release (its checkpoint holds the forced phase at its end)
+  const std::string forced = "[startup]\nsteps = 3\n";
+  std::vector<std::string> said;
+  ex::LcoHooks hooks;
+  hooks.message = [&](const std::string& m) { said.push_back(m); };
+  const auto whole = ex::run_lco2d(tiny_case("fs_whole", 0.3, forced), hooks);
+  REQUIRE(whole.steps == 6);
+  const auto rows = history_rows(scratch() / "fs_whole" / "history.csv");  // step,t,h,h_mm,alpha_deg,...
+  REQUIRE(rows.size() == 6);
+  const Real alpha0 = tiny_case("fs_alpha0", 0.3).alpha0_deg;
+  for (std::size_t k = 0; k < 3; ++k) {
+    CAPTURE(k);
+    CHECK(rows[k][2] == 0);
+    CHECK(std::abs(rows[k][4] - (alpha0 + std::sin(0.2 * rows[k][1]))) < 1e-9);
+  }
+  for (std::size_t k = 3; k < 6; ++k) CHECK(rows[k][2] != 0);  // released: the loads move it
+  CHECK(std::abs(rows[3][4] - (alpha0 + std::sin(0.2 * rows[3][1]))) > 1e-6);
+  int releases = 0;
+  for (const auto& m : said) releases += m.find("step 3: forced start-up over, structure released") != std::string::npos;
+  CHECK(releases == 1);
+
+  (void)ex::run_lco2d(tiny_case("fs_split", 0.15, forced));
+  const auto ck = (scratch() / "fs_split" / "checkpoint.bin").string();
+  const auto second = ex::run_lco2d(tiny_case("fs_split", 0.3, forced), {}, ck);
+  REQUIRE(second.steps == 6);
+  CHECK(slurp(scratch() / "fs_whole" / "history.csv") == slurp(scratch() / "fs_split" / "history.csv"));
+  CHECK(slurp(scratch() / "fs_whole" / "checkpoint.bin") == slurp(ck));
+}
+
 TEST_CASE("lco2d: laminar flow (flow.model = \"laminar\") runs the coupled loop and restarts exactly",
           "[regression][lco2d]") {
   const std::string laminar = "[flow]\nmodel = \"laminar\"\nreynolds = 2.0e4\n";

@@ -19,9 +19,9 @@
 #include "hilde/io/checkpoint.hpp"
 #include "hilde/io/vtk.hpp"
 #include "hilde/solver/step_retry.hpp"
+#include "hilde/structure/forced_then_free.hpp"
 #include "hilde/structure/pitch_plunge_2dof.hpp"
 #include "hilde/structure/prescribed_motion.hpp"
-#include "hilde/structure/rigid.hpp"
 #include "lco2d/lco2d.hpp"
 #include "lco2d/lib/lco2d_output.hpp"
 #include "lco2d/lib/lco_run_3d.hpp"
@@ -110,7 +110,6 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
   using clock = std::chrono::steady_clock;
   using structure::PitchPlunge2Dof;
   using structure::PrescribedMotion;
-  using structure::Rigid;
   auto say = [&](const std::string& m) {
     if (hooks.message) hooks.message(m);
   };
@@ -139,39 +138,28 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
   co.chord = pb.chord;
   co.incidence = cfg.aoa_deg * deg;
   const structure::Pose initial{.h = cfg.initial_h, .alpha = cfg.initial_pitch_deg * deg, .h_dot = 0, .alpha_dot = 0};
-  PitchPlunge2Dof elastic(par, cfg.alpha0_deg * deg, initial);
+  // one structural model for every kind (structure/forced_then_free.hpp): the forced start-up, then
+  // the free 2-DOF structure; a prescribed case never releases it, a rigid one holds a pose (a
+  // prescribed motion of zero amplitude)
+  structure::PrescribedMotionParameters held;
+  held.alpha_mean = initial.alpha;
+  held.h_mean = initial.h;
+  using Structure = structure::ForcedThenFree<PrescribedMotion, PitchPlunge2Dof>;
+  const Index forced_steps = cfg.structure == StructureKind::pitch_plunge ? cfg.startup_steps : Structure::never;
+  Structure st(PrescribedMotion(cfg.structure == StructureKind::rigid ? held : prescribed_motion_parameters(cfg)),
+               PitchPlunge2Dof(par, cfg.alpha0_deg * deg, initial), forced_steps);
   {
-    const auto w = elastic.wind_off_frequencies();
+    const auto w = st.free().wind_off_frequencies();
     r.wind_off_frequency_1 = w[0];
     r.wind_off_frequency_2 = w[1];
   }
-  PrescribedMotion forced(prescribed_motion_parameters(cfg));
-  Rigid rigid(cfg.initial_h, cfg.initial_pitch_deg * deg);
-  coupling::FluidStructure<Solver, PitchPlunge2Dof> c_elastic(s, elastic, co);
-  coupling::FluidStructure<Solver, PrescribedMotion> c_forced(s, forced, co);
-  coupling::FluidStructure<Solver, Rigid> c_rigid(s, rigid, co);
-  // phase 0: forced (start-up or prescribed case), 1: elastic, 2: rigid
-  int phase = cfg.structure == StructureKind::rigid       ? 2
-              : cfg.structure == StructureKind::prescribed ? 0
-              : cfg.startup_steps > 0                      ? 0
-                                                           : 1;
-  auto start_phase = [&] {
-    if (phase == 1) c_elastic.start(0);
-    if (phase == 0) c_forced.start(0);
-    if (phase == 2) c_rigid.start(0);
-  };
-  // the structure of the current phase at a state between steps (the elastic one from `ck`, the
-  // others from the flow's time), the grid placed at its pose, the loads taken there
-  auto resume = [&](const PitchPlunge2Dof::Checkpoint& ck) {
-    if (phase == 1) {
-      elastic.restore(ck);
-      c_elastic.attach(false);
-    } else if (phase == 0) {
-      forced.start(s.physical_time());
-      c_forced.attach(false);
-    } else {
-      c_rigid.attach(false);
-    }
+  coupling::FluidStructure<Solver, Structure> coupled(s, st, co);
+  // the checkpoint's phase (as written since the first version): 0 forced, 1 free, 2 rigid
+  auto phase_of = [&](bool released) { return released ? 1 : cfg.structure == StructureKind::rigid ? 2 : 0; };
+  // the structure at a state between steps, the grid placed at its pose, the loads taken there
+  auto resume = [&](const Structure::Checkpoint& ck) {
+    st.restore(ck);
+    coupled.attach(false);
   };
   // the far field's quasi-steady point vortex (flow.vortex_correction): the lift of the state as it
   // stands, at the quarter chord where the motion has taken it; a function of the state and the
@@ -193,14 +181,14 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
     // checkpoints of the first version recorded the coupling, which may now change on restart
     if (const auto at = f.find(" coupling="); at != std::string::npos) f.erase(at, f.find(' ', at + 1) - at);
     if (f != fp) in.fail("written for another case:\n  checkpoint: " + f + "\n  this case:  " + fp);
-    phase = in.get<int>("phase");
+    const int phase = in.get<int>("phase");
     auto levels = s.time_levels();
     io::get_time_levels(in, levels);
     s.restore(std::move(levels));
     const auto ck = io::get_structure(in);
     rows = io::get_records<LcoHistoryRow>(in, "history");
     io::expect_magic(in, ck_magic<D>, "end marker", "no end marker: the file is damaged");
-    resume(ck);
+    resume({phase == 1, s.physical_steps(), s.physical_time(), ck});
     update_vortex();
     say(fmt::format("restarted from {} at step {}, t = {:.4f}", restart, s.physical_steps(), s.physical_time()));
   } else if (!section.checkpoint.empty()) {
@@ -211,7 +199,7 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
       for (const auto& g : pb.grid.blocks) cells2 += g.total_cells();
       const std::string f = in.get_string("fingerprint"), fp2 = fingerprint(cfg, cells2);
       if (f != fp2) in.fail("startup.from_2d: written for another section case:\n  checkpoint: " + f + "\n  this case:  " + fp2);
-      phase = in.get<int>("phase");
+      const int phase = in.get<int>("phase");
       std::vector<solver::BlockField<2>> shape;
       for (const auto& g : pb.grid.blocks) shape.emplace_back(g.cells(), Solver::ghosts, Solver::n_vars - 1);
       std::vector<solver::BlockField<2>> u2, qn2, qnm12;
@@ -233,13 +221,13 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
       const auto ck = io::get_structure(in);
       rows = io::get_records<LcoHistoryRow>(in, "history");
       io::expect_magic(in, ck_magic<2>, "end marker", "no end marker: the file is damaged");
-      resume(ck);
+      resume({phase == 1, s.physical_steps(), s.physical_time(), ck});
       say(fmt::format("started from the lco2d checkpoint {} at step {}, t = {:.4f}, extruded over the span with w = "
                       "{:g} U sin(2 pi z / {:g})",
                       section.checkpoint, s.physical_steps(), s.physical_time(), section.amplitude, section.span));
     }
   } else {
-    start_phase();
+    coupled.start(0);
   }
 
   auto write_checkpoint = [&]() {
@@ -248,9 +236,9 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
     io::BinaryWriter w(path);
     io::put_magic(w, ck_magic<D>);
     w.put_string(fp);
-    w.put(phase);
+    w.put(phase_of(st.released()));
     io::put_time_levels(w, s.time_levels());
-    io::put_structure(w, elastic.checkpoint());
+    io::put_structure(w, st.free().checkpoint());
     io::put_records(w, rows);
     io::put_magic(w, ck_magic<D>);
     w.commit();
@@ -262,11 +250,11 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
   // the physical time starts from the converged field; a checkpoint at step 0 keeps it (a restart
   // does not repeat it)
   if (restart.empty() && section.checkpoint.empty() && cfg.steady_start) {
-    structure::Pose still = phase == 1 ? elastic.pose() : phase == 0 ? forced.pose() : rigid.pose();
+    structure::Pose still = st.pose();
     still.h_dot = 0;
     still.alpha_dot = 0;
-    steady_start(s, c_rigid.motion_of(still), cfg, hooks, pb, r, say, still.alpha, still.h, update_vortex);
-    start_phase();  // the physical time from here (the structure and the motion's rates from their start)
+    steady_start(s, coupled.motion_of(still), cfg, hooks, pb, r, say, still.alpha, still.h, update_vortex);
+    coupled.start(0);  // the physical time from here (the structure and the motion's rates from their start)
     update_vortex();  // at the motion the steps start from, as a restart from this checkpoint sets it
     write_checkpoint();
   }
@@ -310,55 +298,40 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
         r.stop_detail = fmt::format("stop.wall_hours = {} reached after step {}", cfg.wall_hours, s.physical_steps());
         break;
       }
-      if (phase == 0 && cfg.structure == StructureKind::pitch_plunge && s.physical_steps() >= cfg.startup_steps) {
-        // release the structure at the forced motion's pose (h = 0) and rates
-        const structure::Pose p = forced.pose();
-        elastic = PitchPlunge2Dof(par, cfg.alpha0_deg * deg, structure::Pose{.h = 0, .alpha = p.alpha, .h_dot = 0,
-                                                                              .alpha_dot = p.alpha_dot});
-        c_elastic.attach(true);
-        phase = 1;
-        say(fmt::format("step {}: forced start-up over, structure released at alpha = {:.4f} deg", s.physical_steps(),
-                        p.alpha / deg));
-      }
       // a non-physical inner iterate (typically in the impulsive start) does not end the run at
       // once: the step is taken again from its start at a lower pseudo CFL (solver/step_retry.hpp),
       // a warning each time; the history of the run is the same as without it
-      struct Taken {
-        coupling::StepReport rep;
-        structure::Pose pose;
-        solver::ForceCoefficients f;
-      };
-      const auto saved_elastic = elastic.checkpoint();
-      const Taken taken = solver::step_with_retry(
-          io,
-          [&](const solver::ImplicitOptions& step_io) {
-            if (phase == 1) return Taken{c_elastic.step(dto, step_io), elastic.pose(), c_elastic.forces()};
-            if (phase == 0) return Taken{c_forced.step(dto, step_io), forced.pose(), c_forced.forces()};
-            return Taken{c_rigid.step(dto, step_io), rigid.pose(), c_rigid.forces()};
-          },
+      const auto saved = st.checkpoint();
+      const coupling::StepReport rep = solver::step_with_retry(
+          io, [&](const solver::ImplicitOptions& step_io) { return coupled.step(dto, step_io); },
           [&] {
             s.abandon_physical_step();
-            resume(saved_elastic);
+            resume(saved);
           },
           [&](const solver::NonPhysicalState& e, const solver::ImplicitOptions& step_io, int) {
             ++r.retried_steps;
             say(fmt::format("warning: step {}: {}; taking the step again with pseudo CFL {}", s.physical_steps() + 1,
                             e.what(), step_io.cfl));
           });
+      if (st.released() && !saved.released)
+        say(fmt::format("step {}: forced start-up over, structure released at alpha = {:.4f} deg",
+                        s.physical_steps() - 1, st.release_pose().alpha / deg));
+      const structure::Pose pose = st.pose();
+      const auto& f = coupled.forces();
       LcoHistoryRow row;
       row.step = s.physical_steps();
       row.t = s.physical_time();
-      row.h = taken.pose.h;
-      row.alpha_deg = taken.pose.alpha / deg;
-      row.cl = taken.f.cl;
-      row.cd = taken.f.cd;
-      row.cm = taken.f.cm;
-      row.inner = taken.rep.flow.inner;
-      row.l2_first = taken.rep.flow.first_l2;
-      row.l2_last = taken.rep.flow.last_l2;
-      row.max_last = taken.rep.flow.last_max;
-      row.structure_residual = taken.rep.structure_residual;
-      row.converged = taken.rep.flow.converged;
+      row.h = pose.h;
+      row.alpha_deg = pose.alpha / deg;
+      row.cl = f.cl;
+      row.cd = f.cd;
+      row.cm = f.cm;
+      row.inner = rep.flow.inner;
+      row.l2_first = rep.flow.first_l2;
+      row.l2_last = rep.flow.last_l2;
+      row.max_last = rep.flow.last_max;
+      row.structure_residual = rep.structure_residual;
+      row.converged = rep.flow.converged;
       rows.push_back(row);
       update_vortex();
       history << history_line(row);
@@ -390,7 +363,7 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
           r.stop = "converged";
           break;
         }
-      } else if (phase != 0 || cfg.structure == StructureKind::prescribed) {
+      } else if (st.released() || cfg.structure == StructureKind::prescribed) {
         if (row.step % 50 == 0) {
           an = analyse(rows, cfg);
           lco_text = describe(an, r.u_inf);

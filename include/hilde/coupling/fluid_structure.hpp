@@ -11,7 +11,8 @@
 //          the end of the previous step; then the flow iterates on the fixed new position (a
 //          conventional staggered scheme, so the difference can be measured).
 // Prescribed and rigid structures (dynamic == false) just place the grid at their pose of the
-// end of the step.
+// end of the step. A model whose response changes during a run (structure::ForcedThenFree: a
+// forced start-up, then the free structure) says so per step with responds_to_loads().
 #pragma once
 
 #include <Eigen/Core>
@@ -105,12 +106,13 @@ class FluidStructure {
     io.validate();
     StepReport rep;
     m_structure.begin_step(dto.dt, dto.bdf2);
-    if (!St::dynamic || m_options.mode == Coupling::loose) {
+    const bool dynamic = responds_to_loads();
+    if (!dynamic || m_options.mode == Coupling::loose) {
       const structure::Loads loads = loads_of(m_forces);
       for (Index k = 0; k < m_options.structure_max_iterations; ++k) {
         rep.structure_residual = m_structure.pseudo_iteration(loads);
         rep.structure_iterations = k + 1;
-        if (!St::dynamic || rep.structure_residual <= m_options.structure_tolerance) break;
+        if (!dynamic || rep.structure_residual <= m_options.structure_tolerance) break;
       }
       place();
     } else if (dto.extrapolate) {
@@ -125,7 +127,7 @@ class FluidStructure {
       const solver::ResidualNorms r = m_flow.inner_iteration(io, m);
       rep.flow.add(r);
       bool structure_done = true, settled = false;
-      if (St::dynamic && m_options.mode == Coupling::full) {
+      if (dynamic && m_options.mode == Coupling::full) {
         const auto f = current_forces();
         if (m_options.loads_tolerance > 0 && m > 0)
           settled = std::abs(f.cl - last.cl) < m_options.loads_tolerance &&
@@ -167,6 +169,14 @@ class FluidStructure {
   }
 
  private:
+  /// Whether the open step's pose depends on the loads: St::dynamic, or the model's own answer
+  /// (asked after begin_step) when it offers responds_to_loads().
+  [[nodiscard]] bool responds_to_loads() const {
+    if constexpr (requires { m_structure.responds_to_loads(); })
+      return St::dynamic && m_structure.responds_to_loads();
+    else
+      return St::dynamic;
+  }
   void place() { m_flow.set_motion(motion_of(m_structure.pose())); }
   [[nodiscard]] auto current_forces() const {
     const Eigen::Matrix<Real, dim, 1> ea = m_flow.motion().pivot_position();

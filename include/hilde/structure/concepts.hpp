@@ -46,7 +46,9 @@ struct Pose {
 ///   (0 for models without dynamics), which the caller compares with its tolerance;
 /// - end_step(): accepts the iterate as t^{n+1};
 /// - pose(): the current pose (see the file comment for which time level);
-/// - S::dynamic: whether S has equations of motion to iterate (false: pose() depends on time only).
+/// - S::dynamic: whether S has equations of motion to iterate (false: pose() depends on time only);
+///   a model that has them only for part of a run (ForcedThenFree) also offers
+///   responds_to_loads(), asked after begin_step, for the open step.
 template <class S>
 concept StructuralModel = requires(S s, const S cs, Real x, bool b, const Loads& loads) {
   s.start(x);
