@@ -112,7 +112,9 @@ if(HILDE_BASH)
   add_test(NAME packaging:standalone_clone
            COMMAND ${HILDE_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_standalone.sh ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CXX_COMPILER})
-  set_tests_properties(packaging:standalone_clone PROPERTIES LABELS packaging TIMEOUT 1800)
+  # the longest test (an -O0 build of lco2d): started first, so the others fill the second core
+  # beside it instead of leaving it to run alone at the end
+  set_tests_properties(packaging:standalone_clone PROPERTIES LABELS packaging TIMEOUT 1800 COST 10000)
 endif()
 
 # MPI: the distributed multi-block solver on 1, 2 and 4 ranks (oversubscribed where the machine
