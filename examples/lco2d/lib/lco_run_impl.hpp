@@ -29,16 +29,6 @@
 
 namespace hilde::examples::lco2d_detail {
 
-// --- checkpoint file ------------------------------------------------------------------------------
-// Binary, native byte order (io/checkpoint.hpp): magic, the case fingerprint, the phase, the flow's
-// time levels, the structure's checkpoint and the history so far; then the magic again. Written to
-// <file>.tmp and renamed, so a crash or Ctrl-C during the write leaves the previous checkpoint intact.
-/// The checkpoint magic of the 2D and 3D drivers: a 3D run does not read a 2D checkpoint as its own.
-template <int D>
-inline constexpr io::Magic ck_magic = "hilde-lco2d-ck1";
-template <>
-inline constexpr io::Magic ck_magic<3> = "hilde-lco3d-ck1";
-
 /// The steady start: pseudo iterations of the steady equations at the pose `still` with the grid
 /// at rest, to startup.steady_drop_orders or startup.steady_max_iterations; figures into r.
 template <class Solver, class Say, class After>
@@ -193,35 +183,9 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
     say(fmt::format("restarted from {} at step {}, t = {:.4f}", restart, s.physical_steps(), s.physical_time()));
   } else if (!section.checkpoint.empty()) {
     if constexpr (D == 3) {
-      io::BinaryReader in(section.checkpoint);
-      io::expect_magic(in, ck_magic<2>, "magic", "startup.from_2d: not an lco2d checkpoint (wrong magic)");
-      Index cells2 = 0;
-      for (const auto& g : pb.grid.blocks) cells2 += g.total_cells();
-      const std::string f = in.get_string("fingerprint"), fp2 = fingerprint(cfg, cells2);
-      if (f != fp2) in.fail("startup.from_2d: written for another section case:\n  checkpoint: " + f + "\n  this case:  " + fp2);
-      const int phase = in.get<int>("phase");
-      std::vector<solver::BlockField<2>> shape;
-      for (const auto& g : pb.grid.blocks) shape.emplace_back(g.cells(), Solver::ghosts, Solver::n_vars - 1);
-      std::vector<solver::BlockField<2>> u2, qn2, qnm12;
-      io::get_fields(in, u2, shape, "state");
-      io::get_fields(in, qn2, shape, "level n");
-      io::get_fields(in, qnm12, shape, "level n-1");
-      auto levels = s.time_levels();
-      levels.time = in.get<decltype(levels.time)>("time");
-      levels.steps = in.get<decltype(levels.steps)>("steps");
-      levels.iterations = in.get<decltype(levels.iterations)>("iterations");
-      constexpr int S = Solver::n_vars - 5;
-      const Real u_inf = pb.free_stream.u.norm();
-      extrude_fields<S>(u2, levels.u, s.block_set().geometry(), section, u_inf);
-      levels.qn = qn2.empty() ? decltype(levels.qn){} : levels.u;
-      levels.qnm1 = qnm12.empty() ? decltype(levels.qnm1){} : levels.u;
-      if (!qn2.empty()) extrude_fields<S>(qn2, levels.qn, s.block_set().geometry(), section, u_inf);
-      if (!qnm12.empty()) extrude_fields<S>(qnm12, levels.qnm1, s.block_set().geometry(), section, u_inf);
-      s.restore(std::move(levels));
-      const auto ck = io::get_structure(in);
-      rows = io::get_records<LcoHistoryRow>(in, "history");
-      io::expect_magic(in, ck_magic<2>, "end marker", "no end marker: the file is damaged");
-      resume({phase == 1, s.physical_steps(), s.physical_time(), ck});
+      const auto sc = start_from_section<LcoHistoryRow>(s, section, pb, fingerprint(cfg, section_cells(pb)));
+      rows = sc.history;
+      resume({sc.phase == 1, s.physical_steps(), s.physical_time(), sc.structure});
       say(fmt::format("started from the lco2d checkpoint {} at step {}, t = {:.4f}, extruded over the span with w = "
                       "{:g} U sin(2 pi z / {:g})",
                       section.checkpoint, s.physical_steps(), s.physical_time(), section.amplitude, section.span));
