@@ -15,6 +15,7 @@
 #include "hilde/solver/multiblock_solver.hpp"
 #include "hilde/viscous/central2.hpp"
 #include "hilde/viscous/central4.hpp"
+#include "support/ellipse_ogrid.hpp"
 
 using namespace hilde;
 
@@ -65,4 +66,21 @@ TEST_CASE("composition: MUSCL + Central4 + SA runs the TMR flat plate", "[regres
   // TMR, CFL3D on 545 x 385 (docs/references.md); measured 0.0027285, +0.85 % (WENO5 + Roe on the
   // same grid: within 2 %, tests/regression/test_flat_plate_sa.cpp)
   CHECK(std::abs(cf / 0.00270562 - 1) < 0.05);
+}
+
+TEST_CASE("composition: a grid whose mirrored boundary centres fold names the block and what to do",
+          "[regression][composition]") {
+  // the tests' coarse ellipse O-grid (48 x 24 cells, 1.15 growth to a far field 20 axes away) folds
+  // the viscous stencils' mirror images of its cells across the wall (face (0, -1) of block 0)
+  using Phys = solver::Rans<viscous::Central4>;
+  const Phys phys{viscous::Transport<>(1e5, 0.5, 1.4, gas::Sutherland(300.0))};
+  gas::IdealGas<2, 1>::Primitive w;
+  w.rho = 1;
+  w.u << 1, 0;
+  w.p = 1 / (1.4 * 0.25);
+  w.phi[0] = phys.model.far_field_value();
+  auto build = [&] { Solver2d<Muscl, Phys> s(testing::ellipse_blocks(48, 24, {2, 1}), w, gas::IdealGas<2, 1>{}, {}, {}, {}, {}, {}, phys); };
+  CHECK_THROWS_AS(build(), mesh::FoldedGrid);
+  CHECK_THROWS_WITH(build(), Catch::Contains("block ") && Catch::Contains("ViscousMetrics") &&
+                                 Catch::Contains("smooth or refine the grid near that side"));
 }

@@ -7,9 +7,11 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <string>
 #include <vector>
 
 #include "hilde/core/types.hpp"
+#include "hilde/mesh/metrics.hpp"
 #include "hilde/mesh/wall_distance.hpp"
 #include "hilde/solver/block_set.hpp"
 #include "hilde/solver/halo.hpp"
@@ -124,7 +126,16 @@ ViscousData<D, Gas, P> build_viscous(BlockSet<D, C>& bs, const Gas& gas, const P
   bs.exchange_coordinates(c, true);
   reflect_sides(true);
   for (std::size_t l = 0; l < c.size(); ++l) {
-    vd.metrics.emplace_back(c[l]);
+    try {
+      vd.metrics.emplace_back(c[l]);
+    } catch (const mesh::FoldedGrid& e) {
+      throw mesh::FoldedGrid(
+          "block " + std::to_string(bs.global_id(int(l))) + ": " + e.what() +
+          ". The viscous stencils take the cell centres, mirrored across the block's physical sides (cell "
+          "indices outside 0..n-1 are such ghost centres): cells too skewed or stretched at a wall or far-field "
+          "side fold their mirror images; smooth or refine the grid near that side (an interior cell: the grid "
+          "itself is folded there)");
+    }
     if constexpr (P::turbulent)
       vd.ops.emplace_back(physics.scheme, gas, physics.transport, ModelDiffusion<typename P::model_type>{physics.model});
     else
