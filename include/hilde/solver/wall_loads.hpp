@@ -30,6 +30,7 @@ struct ForceCoefficients {
 
 /// One wall face: position, outward (into the fluid) area vector, pressure coefficient. The z
 /// components are those of 3D grids (0 in 2D).
+/// (A new Real member goes into detail::surface_reals too, which wall_surface sends.)
 struct SurfacePoint {
   Real x = 0, y = 0;
   Real nx = 0, ny = 0;  ///< unit normal into the fluid
@@ -45,6 +46,12 @@ struct SurfacePoint {
 };
 
 namespace detail {
+
+/// The Real members of a SurfacePoint, in the order wall_surface sends them (block and index follow).
+inline constexpr std::array<Real SurfacePoint::*, 13> surface_reals{
+    &SurfacePoint::x,  &SurfacePoint::y,     &SurfacePoint::z,     &SurfacePoint::nx,    &SurfacePoint::ny,
+    &SurfacePoint::nz, &SurfacePoint::area,  &SurfacePoint::p,     &SurfacePoint::cp,    &SurfacePoint::tau_x,
+    &SurfacePoint::tau_y, &SurfacePoint::tau_z, &SurfacePoint::cf};
 
 /// Calls f(point) for every wall face of the local block l (slip and no-slip wall sides, the cells
 /// of each side with the last axis fastest): position, unit normal into the fluid, area, pressure
@@ -152,14 +159,13 @@ std::vector<SurfacePoint> wall_surface(const BlockSet<D, C>& bs, const std::vect
                                        const Gas& gas, const typename Gas::Primitive& free_stream,
                                        const Physics& physics) {
   static_assert(D == 2 || D == 3, "wall_surface(): 2D and 3D grids");
-  // x, y, z, nx, ny, nz, area, p, cp, block, index, tau_x, tau_y, tau_z, cf
-  constexpr int fields = 15;
+  constexpr int fields = int(detail::surface_reals.size()) + 2;  // the Reals, then block and index
   std::vector<Real> mine;
   for (int l = 0; l < bs.local_blocks(); ++l)
     detail::for_each_wall_face(bs, l, u[std::size_t(l)], gas, free_stream, physics, [&](const SurfacePoint& sp) {
-      const Real v[fields] = {sp.x,  sp.y,  sp.z, sp.nx, sp.ny, sp.nz, sp.area, sp.p,
-                              sp.cp, Real(sp.block), Real(sp.index), sp.tau_x, sp.tau_y, sp.tau_z, sp.cf};
-      mine.insert(mine.end(), v, v + fields);
+      for (Real SurfacePoint::*m : detail::surface_reals) mine.push_back(sp.*m);
+      mine.push_back(Real(sp.block));
+      mine.push_back(Real(sp.index));
     });
   std::vector<int> per_block(std::size_t(bs.blocks()), 0);
   for (int b = 0; b < bs.blocks(); ++b) per_block[std::size_t(b)] = fields * static_cast<int>(bs.wall_faces(b));
@@ -168,21 +174,9 @@ std::vector<SurfacePoint> wall_surface(const BlockSet<D, C>& bs, const std::vect
   for (std::size_t m = 0; m < out.size(); ++m) {
     const Real* r = all.data() + m * fields;
     SurfacePoint& sp = out[m];
-    sp.x = r[0];
-    sp.y = r[1];
-    sp.z = r[2];
-    sp.nx = r[3];
-    sp.ny = r[4];
-    sp.nz = r[5];
-    sp.area = r[6];
-    sp.p = r[7];
-    sp.cp = r[8];
-    sp.block = static_cast<int>(r[9]);
-    sp.index = static_cast<Index>(r[10]);
-    sp.tau_x = r[11];
-    sp.tau_y = r[12];
-    sp.tau_z = r[13];
-    sp.cf = r[14];
+    for (Real SurfacePoint::*f : detail::surface_reals) sp.*f = *r++;
+    sp.block = static_cast<int>(r[0]);
+    sp.index = static_cast<Index>(r[1]);
   }
   return out;
 }
