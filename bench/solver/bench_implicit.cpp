@@ -20,7 +20,7 @@ constexpr Index ni = 192, nj = 96;
 using Solver = hilde::solver::MultiBlockSolver<2, hilde::reconstruction::Weno5, hilde::flux::LowDiffusionECusp>;
 using hilde::bench::per_item;
 
-Solver prepared(hilde::solver::ImplicitOptions& io) {
+Solver prepared(hilde::time::ImplicitOptions& io) {
   Solver s(hilde::testing::ellipse_blocks(ni, nj, {8, 2}), hilde::testing::ellipse_free_stream(0.0));
   io.cfl = 50;
   io.cfl_ramp = 10;
@@ -30,7 +30,7 @@ Solver prepared(hilde::solver::ImplicitOptions& io) {
 
 void BM_ImplicitIteration(benchmark::State& state) {
   if (!hilde::bench::set_threads(state)) return;
-  hilde::solver::ImplicitOptions io;
+  hilde::time::ImplicitOptions io;
   Solver s = prepared(io);
   for (auto _ : state) {
     const auto r = s.implicit_pseudo_step(io);
@@ -42,7 +42,7 @@ void BM_ImplicitIteration(benchmark::State& state) {
 
 void BM_Residual(benchmark::State& state) {
   if (!hilde::bench::set_threads(state)) return;
-  hilde::solver::ImplicitOptions io;
+  hilde::time::ImplicitOptions io;
   Solver s = prepared(io);
   Solver::State u = s.state(), k;
   for (auto _ : state) {

@@ -43,7 +43,7 @@ const Solver& started() {
                                     flux::LowDiffusionECusp{}, solver::MultiBlockOptions{1.0, true},
                                     time::SspRk3{}, parallel::SerialCommunicator{}, physics);
     st.s->set_motion(mesh::pitch_plunge(0.05 * std::numbers::pi / 180, 0, 0, 0, Eigen::Vector2d(st.pb.x_ref, st.pb.y_ref)));
-    solver::ImplicitOptions so;
+    time::ImplicitOptions so;
     so.cfl = 50;
     so.cfl_ramp = 100;
     so.cache_lines = true;
@@ -53,8 +53,8 @@ const Solver& started() {
   return *setup.s;
 }
 
-solver::ImplicitOptions inner_options(Index lhs_every) {
-  solver::ImplicitOptions io;
+time::ImplicitOptions inner_options(Index lhs_every) {
+  time::ImplicitOptions io;
   io.cfl = 1000;
   io.cfl_start = 1;
   io.cfl_ramp = 6;
@@ -66,8 +66,8 @@ solver::ImplicitOptions inner_options(Index lhs_every) {
 void BM_RansInnerIteration(benchmark::State& state) {
   if (!bench::set_threads(state)) return;
   Solver s = started();
-  const solver::ImplicitOptions io = inner_options(state.range(1));
-  solver::DualTimeOptions dto;
+  const time::ImplicitOptions io = inner_options(state.range(1));
+  time::DualTimeOptions dto;
   dto.dt = 0.04;
   s.begin_physical_step(dto);
   Index m = 0;
@@ -83,8 +83,8 @@ void BM_RansInnerIteration(benchmark::State& state) {
 void BM_RansPhysicalStep(benchmark::State& state) {
   if (!bench::set_threads(state)) return;
   Solver s = started();
-  const solver::ImplicitOptions io = inner_options(state.range(1));
-  solver::DualTimeOptions dto;
+  const time::ImplicitOptions io = inner_options(state.range(1));
+  time::DualTimeOptions dto;
   dto.dt = 0.04;
   dto.max_inner = 200;
   s.start_physical_time();

@@ -53,9 +53,9 @@ examples::SteadyAirfoilConfig section(int dim) {
 /// Variants of the kept left-hand side: lco2d's defaults, + lhs_refactor, + lhs_single.
 enum class Lhs { kept, refactor, single };
 
-solver::ImplicitOptions inner_options(Lhs v) {
+time::ImplicitOptions inner_options(Lhs v) {
   // lco2d's defaults: CFL 1000 after a 6-iteration ramp from 1, kept line systems, lhs_every 100
-  solver::ImplicitOptions io = examples::lco2d_detail::implicit_options(examples::default_lco2d_config());
+  time::ImplicitOptions io = examples::lco2d_detail::implicit_options(examples::default_lco2d_config());
   io.lhs_refactor = v != Lhs::kept;
   io.lhs_single = v == Lhs::single;
   return io;
@@ -106,14 +106,14 @@ const Started<Solver>& started() {
                                        physics);
     }
     out.s->set_motion(mesh::pitch_plunge(0.05 * std::numbers::pi / 180, 0, 0, 0, ea));
-    solver::ImplicitOptions so;
+    time::ImplicitOptions so;
     so.cfl = 50;
     so.cfl_ramp = 100;
     so.cache_lines = true;
     so.lhs_single = V == Lhs::single;  // (a double cache freed later would stay in the resident set)
     for (int it = 0; it < 100; ++it) (void)out.s->implicit_pseudo_step(so);
     // one dual-time step so that the time levels and the kept line systems exist
-    solver::DualTimeOptions dto;
+    time::DualTimeOptions dto;
     dto.dt = 0.04;
     dto.max_inner = 10;
     out.s->start_physical_time();
@@ -129,8 +129,8 @@ void BM_Inner(benchmark::State& state) {
   if (!bench::set_threads(state)) return;
   const auto& st = started<Solver, V>();
   Solver s = *st.s;
-  const solver::ImplicitOptions io = inner_options(V);
-  solver::DualTimeOptions dto;
+  const time::ImplicitOptions io = inner_options(V);
+  time::DualTimeOptions dto;
   dto.dt = 0.04;
   s.begin_physical_step(dto);
   Index m = 0;

@@ -55,15 +55,15 @@ int main(int argc, char* argv[]) {
   Solver s(pb.grid, fs, Solver::gas_type(cfg.gamma), reconstruction::Weno5(cfg.weno_epsilon), flux::LowDiffusionECusp{},
            solver::MultiBlockOptions{1.0, true}, time::SspRk3{}, comm, physics);
   s.set_motion(mesh::pitch_plunge(0.05 * std::numbers::pi / 180, 0, 0, 0, Eigen::Vector2d(pb.x_ref, pb.y_ref)));
-  solver::ImplicitOptions so;
+  time::ImplicitOptions so;
   so.cfl = 50;
   so.cfl_ramp = 100;
   so.cache_lines = true;
   so.lhs_single = true;
   for (int it = 0; it < 100; ++it) (void)s.implicit_pseudo_step(so);
   // the README main case's inner settings
-  const solver::ImplicitOptions io = examples::lco2d_detail::implicit_options(examples::main_lco2d_config());
-  solver::DualTimeOptions dto;
+  const time::ImplicitOptions io = examples::lco2d_detail::implicit_options(examples::main_lco2d_config());
+  time::DualTimeOptions dto;
   dto.dt = 0.04;
   dto.max_inner = 10;
   s.start_physical_time();

@@ -49,16 +49,16 @@ std::vector<Real> run(Real dt, int steps, bool bdf2) {
       Eigen::Map<gas::IdealGas<2>::Conserved>(s.state()[std::size_t(b)].cell(i)) = s.gas().to_conserved(wi);
     });
   }
-  solver::ImplicitOptions io;
+  time::ImplicitOptions io;
   io.cfl = 1e4;
   io.cfl_start = 1e4;
   io.cfl_ramp = 0;
   io.sweeps = 2;
-  solver::DualTimeOptions dto;
+  time::DualTimeOptions dto;
   dto.dt = dt;
   dto.bdf2 = bdf2;
   dto.max_inner = 200;
-  dto.criterion = solver::InnerCriterion::max_norm;
+  dto.criterion = time::InnerCriterion::max_norm;
   dto.max_norm = 1e-12;
   s.start_physical_time();
   for (int n = 0; n < steps; ++n) {

@@ -211,7 +211,7 @@ Errors run(Index n, SourceVariant variant = {}) {
     });
   }
   s.set_source(std::move(source));
-  solver::ImplicitOptions io;  // Roe-type LHS, one symmetric sweep, radial lines
+  time::ImplicitOptions io;  // Roe-type LHS, one symmetric sweep, radial lines
   io.cfl = 100;
   io.cfl_start = 1;
   io.cfl_ramp = 50;

@@ -214,7 +214,7 @@ TEST_CASE("implicit line Gauss-Seidel and dual time: any number of ranks gives t
   Mpi comm;
   Solver<Serial> eight(testing::ellipse_blocks(ni, nj, {4, 2}), testing::ellipse_free_stream(0.02));
   auto dist = distributed();
-  solver::ImplicitOptions io;
+  time::ImplicitOptions io;
   io.cfl = 50;
   io.cfl_ramp = 5;
   int bitwise = 0, total = 0;
@@ -223,7 +223,7 @@ TEST_CASE("implicit line Gauss-Seidel and dual time: any number of ranks gives t
     bitwise += r8.l2 == rd.l2 && r8.max == rd.max;
     ++total;
   }
-  solver::DualTimeOptions dt;
+  time::DualTimeOptions dt;
   dt.dt = 0.5;
   dt.max_inner = 4;
   for (int step = 0; step < 3; ++step) {
@@ -247,7 +247,7 @@ TEST_CASE("1 and 2 OpenMP threads give the same history and states", "[mpi][open
     omp_set_num_threads(threads);
     auto s = distributed();
     for (int it = 0; it < steps; ++it) history.push_back(s.pseudo_step());
-    solver::ImplicitOptions io;
+    time::ImplicitOptions io;
     io.cfl = 20;
     for (int it = 0; it < 5; ++it) history.push_back(s.implicit_pseudo_step(io).l2);
     return s.state();

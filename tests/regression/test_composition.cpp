@@ -50,7 +50,7 @@ TEST_CASE("composition: MUSCL + Central4 + SA runs the TMR flat plate", "[regres
   const Phys phys{viscous::Transport<>(5e6, mach, 1.4, gas::Sutherland(300.0))};
   w.phi[0] = phys.model.far_field_value();
   Solver2d<Muscl, Phys> s(mesh::flat_plate_grid(sp), w, gas::IdealGas<2, 1>{}, {}, {}, {}, {}, {}, phys);
-  solver::ImplicitOptions io;
+  time::ImplicitOptions io;
   io.cfl = 50;
   io.cfl_ramp = 100;
   Real peak = 0, last = 0;

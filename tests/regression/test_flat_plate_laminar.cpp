@@ -27,7 +27,7 @@ TEST_CASE("laminar flat plate: skin friction within 3 % of Blasius", "[regressio
   w.u << 1, 0;
   w.p = 1 / (1.4 * mach * mach);
   Solver s(mesh::flat_plate_grid(sp), w, {}, {}, {}, {}, {}, {}, Phys{viscous::Transport<>(re, mach)});
-  solver::ImplicitOptions io;
+  time::ImplicitOptions io;
   io.cfl = 100;
   io.cfl_ramp = 50;
   Real peak = 0, last = 0;

@@ -88,7 +88,7 @@ TEST_CASE("a left-hand side kept over implicit iterations (lhs_every) converges 
   // ramp (lhs_single, lhs_refactor): the residual stays double
   auto run = [](Index every, std::vector<Real>& l2, bool single = false) {
     Solver s(ellipse_blocks(48, 24, {2, 2}), free_stream(0.02));
-    solver::ImplicitOptions io;
+    time::ImplicitOptions io;
     io.cfl = 50;
     io.cfl_ramp = 10;
     io.cache_lines = true;
@@ -134,7 +134,7 @@ TEST_CASE("rotated blocks: the implicit iteration of the aligned split, the same
     return g;
   };
   auto run = [](mesh::MultiBlockGrid<2> g, int iterations, int sweeps, std::vector<Real>& l2) {
-    solver::ImplicitOptions io;
+    time::ImplicitOptions io;
     io.cfl = 50;
     io.cfl_ramp = 10;
     io.sweeps = sweeps;

@@ -77,7 +77,7 @@ mesh::Extrusion span_of(Index nodes, int blocks) {
   e.blocks = blocks;
   return e;
 }
-solver::ImplicitOptions implicit() { return {}; }  // CFL 1 to 100 over 100 iterations, as steady_airfoil
+time::ImplicitOptions implicit() { return {}; }  // CFL 1 to 100 over 100 iterations, as steady_airfoil
 solver::MultiBlockOptions local_steps() { return {1.0, true}; }  // local pseudo-time steps
 /// The 2D state of every 2D block in every span plane of its 3D blocks (w = 0).
 void extrude_state(const Solver2d& s2, Solver3d& s3, int span_blocks) {
@@ -170,7 +170,7 @@ TEST_CASE("3D RANS: the converged 2D flow, extruded, is a fixed point of the 3D 
   Solver3d s3(mesh::extrude(section(), span_of(4, 1)), free_stream_3d(), gas::IdealGas<3, 1>{}, {}, {}, local_steps(),
               {}, {}, physics3d());
   extrude_state(s2, s3, 1);
-  solver::ImplicitOptions io = implicit();
+  time::ImplicitOptions io = implicit();
   io.cfl_start = io.cfl;  // no ramp: the state is converged
   Real worst = 0;
   for (int it = 0; it < 50; ++it) worst = std::max(worst, s3.implicit_pseudo_step(io).l2);

@@ -9,7 +9,7 @@
 
 #include "hilde/core/types.hpp"
 #include "hilde/mesh/block_topology.hpp"
-#include "hilde/solver/implicit_options.hpp"
+#include "hilde/time/implicit_options.hpp"
 
 namespace hilde::testing {
 
@@ -21,10 +21,10 @@ Real uniform_flow_drift(mesh::MultiBlockGrid<Solver::dim> grid, const typename S
                         int steps, Phys... phys) {
   constexpr int D = Solver::dim;
   Solver s(std::move(grid), w, {}, {}, {}, {}, {}, {}, phys...);
-  solver::ImplicitOptions io;
+  time::ImplicitOptions io;
   io.cfl = 50;
   io.cfl_ramp = 0;
-  solver::DualTimeOptions dto;
+  time::DualTimeOptions dto;
   dto.dt = 0.05;
   dto.max_inner = 6;
   dto.min_inner = 6;

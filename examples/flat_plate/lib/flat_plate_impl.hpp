@@ -52,7 +52,7 @@ FlatPlateResult solve_with(Solver& s, const FlatPlateConfig& cfg,
   using clock = std::chrono::steady_clock;
   FlatPlateResult r;
   r.cells = s.total_cells();
-  solver::ImplicitOptions io;
+  time::ImplicitOptions io;
   io.cfl = cfg.cfl;
   io.cfl_start = std::min<Real>(1, cfg.cfl);
   io.cfl_ramp = cfg.cfl_ramp;

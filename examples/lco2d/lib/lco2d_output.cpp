@@ -31,22 +31,22 @@ std::string fingerprint(const Lco2dConfig& c, Index cells) {
          (c.vortex_correction ? std::string(" vortex=1") : std::string());
 }
 
-solver::DualTimeOptions dual_time_options(const Lco2dConfig& c) {
-  solver::DualTimeOptions dto;
+time::DualTimeOptions dual_time_options(const Lco2dConfig& c) {
+  time::DualTimeOptions dto;
   dto.dt = c.dt;
   dto.max_inner = c.max_inner;
   dto.min_inner = c.min_inner;
-  dto.criterion = c.criterion == "l2"    ? solver::InnerCriterion::l2_drop
-                  : c.criterion == "max" ? solver::InnerCriterion::max_norm
-                                         : solver::InnerCriterion::either;
+  dto.criterion = c.criterion == "l2"    ? time::InnerCriterion::l2_drop
+                  : c.criterion == "max" ? time::InnerCriterion::max_norm
+                                         : time::InnerCriterion::either;
   dto.l2_drop_orders = c.drop_orders;
   dto.max_norm = c.max_norm;
   dto.extrapolate = c.extrapolate;
   return dto;
 }
 
-solver::ImplicitOptions implicit_options(const Lco2dConfig& c) {
-  solver::ImplicitOptions io;
+time::ImplicitOptions implicit_options(const Lco2dConfig& c) {
+  time::ImplicitOptions io;
   io.cfl = c.cfl;
   io.cfl_start = c.cfl_start;
   io.cfl_ramp = c.cfl_ramp;

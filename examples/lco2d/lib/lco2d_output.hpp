@@ -12,7 +12,7 @@
 #include "hilde/mesh/structured_grid.hpp"
 #include "hilde/io/vtk.hpp"
 #include "hilde/solver/block_field.hpp"
-#include "hilde/solver/implicit_options.hpp"
+#include "hilde/time/implicit_options.hpp"
 #include "hilde/structure/pitch_plunge_2dof.hpp"
 #include "hilde/structure/prescribed_motion.hpp"
 #include "lco2d/lco2d.hpp"
@@ -29,8 +29,8 @@ inline constexpr Real chord_m = 0.3;
 
 /// The case's options of the library: the physical step, its inner iterations, the structure's
 /// parameters, and the prescribed motion (structure.model = "prescribed", or the forced start-up).
-[[nodiscard]] solver::DualTimeOptions dual_time_options(const Lco2dConfig& c);
-[[nodiscard]] solver::ImplicitOptions implicit_options(const Lco2dConfig& c);
+[[nodiscard]] time::DualTimeOptions dual_time_options(const Lco2dConfig& c);
+[[nodiscard]] time::ImplicitOptions implicit_options(const Lco2dConfig& c);
 [[nodiscard]] structure::PitchPlungeParameters pitch_plunge_parameters(const Lco2dConfig& c);
 [[nodiscard]] structure::PrescribedMotionParameters prescribed_motion_parameters(const Lco2dConfig& c);
 

@@ -38,7 +38,7 @@ void steady_start(Solver& s, const mesh::RigidMotion<Solver::dim>& still, const 
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   s.set_motion(still);
-  solver::ImplicitOptions so;
+  time::ImplicitOptions so;
   so.cfl = cfg.steady_cfl;
   so.cfl_start = std::min<Real>(1, cfg.steady_cfl);
   so.cfl_ramp = cfg.steady_cfl_ramp;
@@ -231,8 +231,8 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
   for (const auto& x : rows) history << history_line(x);
   history.flush();
 
-  const solver::DualTimeOptions dto = dual_time_options(cfg);
-  solver::ImplicitOptions io = implicit_options(cfg);
+  const time::DualTimeOptions dto = dual_time_options(cfg);
+  time::ImplicitOptions io = implicit_options(cfg);
   io.block_line_axis = detail::line_axes_for(pb, grid.size());
 
   const auto t_run = clock::now();
@@ -267,12 +267,12 @@ Lco2dResult run_with(const Lco2dConfig& cfg, const LcoHooks& hooks, const std::s
       // a warning each time; the history of the run is the same as without it
       const auto saved = st.checkpoint();
       const coupling::StepReport rep = solver::step_with_retry(
-          io, [&](const solver::ImplicitOptions& step_io) { return coupled.step(dto, step_io); },
+          io, [&](const time::ImplicitOptions& step_io) { return coupled.step(dto, step_io); },
           [&] {
             s.abandon_physical_step();
             resume(saved);
           },
-          [&](const solver::NonPhysicalState& e, const solver::ImplicitOptions& step_io, int) {
+          [&](const solver::NonPhysicalState& e, const time::ImplicitOptions& step_io, int) {
             ++r.retried_steps;
             say(fmt::format("warning: step {}: {}; taking the step again with pseudo CFL {}", s.physical_steps() + 1,
                             e.what(), step_io.cfl));

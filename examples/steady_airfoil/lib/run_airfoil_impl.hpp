@@ -130,8 +130,8 @@ inline std::vector<int> line_axes_for(const AirfoilProblem& pb, int blocks) {
 
 /// The implicit pseudo iteration of a case: its [solver] keys, with the CFL ramp of the steady
 /// iterations or of every dual-time step (unsteady.cfl_ramp).
-inline solver::ImplicitOptions implicit_options(const SteadyAirfoilConfig& cfg, Index cfl_ramp) {
-  solver::ImplicitOptions io;
+inline time::ImplicitOptions implicit_options(const SteadyAirfoilConfig& cfg, Index cfl_ramp) {
+  time::ImplicitOptions io;
   io.cfl = cfg.cfl;
   io.cfl_start = cfg.cfl_start;
   io.cfl_ramp = cfl_ramp;
@@ -241,7 +241,7 @@ AirfoilSolution solve_with(const AirfoilProblem& pb, const SteadyAirfoilConfig& 
     hooks.progress(p);
   };
 
-  solver::ImplicitOptions steady_io = implicit_options(cfg, cfg.cfl_ramp);
+  time::ImplicitOptions steady_io = implicit_options(cfg, cfg.cfl_ramp);
   steady_io.block_line_axis = pb.line_axes;
   for (Index it = 0; it < cfg.max_iterations; ++it) {
     if (hooks.stop != nullptr && *hooks.stop != 0) {
@@ -301,11 +301,11 @@ AirfoilSolution solve_with(const AirfoilProblem& pb, const SteadyAirfoilConfig& 
   r.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();
   if (cfg.unsteady_steps > 0 && r.stop != StopReason::non_physical && r.stop != StopReason::interrupted) {
     // dual time stepping from the state reached (eq. 40-41): inner iterations per physical step
-    solver::DualTimeOptions dto;
+    time::DualTimeOptions dto;
     dto.dt = cfg.unsteady_dt;
     dto.max_inner = cfg.unsteady_max_inner;
     dto.l2_drop_orders = cfg.unsteady_drop_orders;
-    solver::ImplicitOptions io = implicit_options(cfg, cfg.unsteady_cfl_ramp);  // ramped within every step
+    time::ImplicitOptions io = implicit_options(cfg, cfg.unsteady_cfl_ramp);  // ramped within every step
     io.block_line_axis = pb.line_axes;
     const auto tu = clock::now();
     s.start_physical_time();

@@ -24,8 +24,9 @@
 #include "hilde/core/types.hpp"
 #include "hilde/coupling/concepts.hpp"
 #include "hilde/mesh/rigid_motion.hpp"
-#include "hilde/solver/implicit_options.hpp"
 #include "hilde/structure/concepts.hpp"
+#include "hilde/time/dual_time.hpp"
+#include "hilde/time/implicit_options.hpp"
 
 namespace hilde::coupling {
 
@@ -64,7 +65,7 @@ struct CouplingOptions {
 
 /// What one coupled physical step did.
 struct StepReport {
-  solver::DualTimeReport flow;   ///< inner iterations and flow norms (converged: both criteria)
+  time::DualTimeReport flow;   ///< inner iterations and flow norms (converged: both criteria)
   bool loads_settled = false;    ///< the step ended on CouplingOptions::loads_tolerance
   Real structure_residual = 0;   ///< max-norm of the last structural residual
   Index structure_iterations = 0;
@@ -101,7 +102,7 @@ class FluidStructure {
   }
 
   /// One physical step of size dto.dt. Collective.
-  StepReport step(const solver::DualTimeOptions& dto, const solver::ImplicitOptions& io) {
+  StepReport step(const time::DualTimeOptions& dto, const time::ImplicitOptions& io) {
     dto.validate();
     io.validate();
     StepReport rep;
@@ -123,27 +124,25 @@ class FluidStructure {
     }
     m_flow.begin_physical_step(dto);
     decltype(m_forces) last{};  // the loads of the previous inner iteration (loads_tolerance)
-    for (Index m = 0; m < dto.max_inner; ++m) {
-      const solver::ResidualNorms r = m_flow.inner_iteration(io, m);
-      rep.flow.add(r);
-      bool structure_done = true, settled = false;
+    // the flow's inner iterations (time/dual_time.hpp), each followed (full coupling) by one
+    // structural pseudo iteration with its loads and the grid moved to the new pose
+    rep.flow = time::inner_iterations(m_flow, dto, io, [&](Index m, const time::ResidualNorms&) {
+      time::InnerVerdict v;
       if (dynamic && m_options.mode == Coupling::full) {
         const auto f = current_forces();
         if (m_options.loads_tolerance > 0 && m > 0)
-          settled = std::abs(f.cl - last.cl) < m_options.loads_tolerance &&
-                    std::abs(f.cm - last.cm) < m_options.loads_tolerance;
+          v.settled = std::abs(f.cl - last.cl) < m_options.loads_tolerance &&
+                      std::abs(f.cm - last.cm) < m_options.loads_tolerance;
         last = f;
         rep.structure_residual = m_structure.pseudo_iteration(loads_of(f));
         ++rep.structure_iterations;
         place();
-        structure_done = rep.structure_residual <= m_options.structure_tolerance;
+        v.ready = rep.structure_residual <= m_options.structure_tolerance;
       }
-      if (m + 1 >= dto.min_inner && (dto.satisfied(rep.flow.first_l2, r) || settled) && structure_done) {
-        rep.flow.converged = true;
-        rep.loads_settled = !dto.satisfied(rep.flow.first_l2, r);
-        break;
-      }
-    }
+      return v;
+    });
+    rep.loads_settled =
+        rep.flow.converged && !dto.satisfied(rep.flow.first_l2, time::ResidualNorms{rep.flow.last_l2, rep.flow.last_max});
     m_flow.end_physical_step();
     m_structure.end_step();
     m_forces = current_forces();

@@ -19,7 +19,7 @@
 #include "hilde/core/types.hpp"
 #include "hilde/solver/block_set.hpp"
 #include "hilde/solver/curvilinear_boundary.hpp"
-#include "hilde/solver/implicit_options.hpp"
+#include "hilde/time/implicit_options.hpp"
 #include "hilde/solver/line_gauss_seidel.hpp"
 
 namespace hilde::solver {
@@ -86,7 +86,7 @@ struct ImplicitWorkspace {
   /// built with, it has served io.lhs_every iterations, or the CFL changed without
   /// io.lhs_refactor; else refactor when the CFL changed (the ramp; cfl_ratio() is new over old),
   /// else keep. Counts the iteration.
-  LhsUpdate begin_iteration(const ImplicitOptions& io, Real cfl) {
+  LhsUpdate begin_iteration(const time::ImplicitOptions& io, Real cfl) {
     if (m_lhs_valid && m_lhs_age < io.lhs_every && io.same_lhs(m_lhs_io) && (cfl == m_lhs_cfl || io.lhs_refactor)) {
       ++m_lhs_age;
       if (cfl == m_lhs_cfl) return LhsUpdate::keep;
@@ -173,7 +173,7 @@ struct ImplicitWorkspace {
   /// `io.sweeps` forward and backward line Gauss-Seidel sweeps of every local block on the
   /// prepared systems, dQ exchanged across interfaces before each half sweep. Collective.
   template <class C>
-  void relax(BlockSet<D, C>& bs, const std::vector<Field>& u, const Gas& gas, const ImplicitOptions& io) {
+  void relax(BlockSet<D, C>& bs, const std::vector<Field>& u, const Gas& gas, const time::ImplicitOptions& io) {
     using CellIndex = std::array<Index, D>;
     if (!io.block_line_axis.empty() && io.block_line_axis.size() != std::size_t(bs.blocks()))
       throw std::invalid_argument("ImplicitOptions: block_line_axis has " + std::to_string(io.block_line_axis.size()) +
@@ -200,7 +200,7 @@ struct ImplicitWorkspace {
   Real m_lhs_cfl = 0;
   Index m_lhs_age = 0;
   Real m_cfl_ratio = 1;
-  ImplicitOptions m_lhs_io;
+  time::ImplicitOptions m_lhs_io;
 };
 
 }  // namespace hilde::solver

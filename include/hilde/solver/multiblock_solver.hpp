@@ -2,7 +2,8 @@
 // (solver/block_set.hpp: grid, metrics, partition, halos) and the state fields with its operators
 // (residual assembly, local time steps, wall loads, state checks, viscous and turbulence terms) and
 // the pseudo-time schemes: explicit (a time::TimeScheme with local steps) and implicit Euler with
-// line Gauss-Seidel relaxation (solver/implicit_workspace.hpp), inside BDF1/BDF2 dual time stepping.
+// line Gauss-Seidel relaxation (solver/implicit_workspace.hpp), inside BDF1/BDF2 dual time stepping
+// (the levels: time/bdf_levels.hpp; the step loop: time/dual_time.hpp).
 // Distributed: every rank holds the blocks a greedy partition gives it, exchanges interface halos
 // and reduces norms and surface data over the ranks in global block order; the blocks of a rank
 // run on OpenMP threads. docs/parallel.md states what is bitwise; docs/architecture.md the layers.
@@ -34,7 +35,7 @@
 #include "hilde/solver/block_set.hpp"
 #include "hilde/solver/curvilinear_boundary.hpp"
 #include "hilde/solver/errors.hpp"
-#include "hilde/solver/implicit_options.hpp"
+#include "hilde/time/implicit_options.hpp"
 #include "hilde/solver/implicit_workspace.hpp"
 #include "hilde/solver/level_extrapolation.hpp"
 #include "hilde/solver/local_time_step.hpp"
@@ -45,7 +46,9 @@
 #include "hilde/solver/turbulence_source.hpp"
 #include "hilde/solver/viscous_terms.hpp"
 #include "hilde/solver/wall_loads.hpp"
+#include "hilde/time/bdf_levels.hpp"
 #include "hilde/time/concepts.hpp"
+#include "hilde/time/dual_time.hpp"
 #include "hilde/time/ssp_rk3.hpp"
 
 namespace hilde::solver {
@@ -246,82 +249,60 @@ class MultiBlockSolver {
   /// `io.cfl_at(iterations())` and line Gauss–Seidel relaxation; returns the norms of the
   /// right-hand side at the start of the step (density component, per unit volume, over all
   /// ranks). Throws NonPhysicalState (state restored) on failure. Collective.
-  ResidualNorms implicit_pseudo_step(const ImplicitOptions& io) {
+  time::ResidualNorms implicit_pseudo_step(const time::ImplicitOptions& io) {
     io.validate();
     return implicit_iteration(io, io.cfl_at(m_iterations), false);
   }
 
   /// Starts the physical-time history at the current state (time 0, step 0): the next
   /// dual_time_step is a BDF1 step (no earlier level), the following ones BDF2 (eq. 40).
-  void start_physical_time(Real t0 = 0) {
-    m_qn = m_u;
-    m_qnm1.clear();
-    m_time = t0;
-    m_steps = 0;
-  }
-  [[nodiscard]] Real physical_time() const { return m_time; }
-  [[nodiscard]] Index physical_steps() const { return m_steps; }
+  void start_physical_time(Real t0 = 0) { m_levels.start(m_u, t0); }
+  [[nodiscard]] Real physical_time() const { return m_levels.time(); }
+  [[nodiscard]] Index physical_steps() const { return m_levels.steps(); }
+  /// The physical-time levels (time/bdf_levels.hpp): Q^n, Q^{n-1}, the step's BDF coefficients.
+  [[nodiscard]] const time::BdfLevels<State>& levels() const { return m_levels; }
 
   /// One physical step of size dt.dt by dual time stepping: inner implicit pseudo iterations of
   /// eq. 41 (BDF2 in physical time, BDF1 for the first step after start_physical_time or when
   /// dt.bdf2 is off) until the criterion of dt holds or dt.max_inner is reached (then the report
   /// says not converged: the caller warns). The pseudo CFL ramps from io.cfl_start within each
-  /// step. Collective. The same as begin_physical_step, inner_iteration until the criterion,
-  /// end_physical_step: a coupled solver (coupling/) calls those itself.
-  DualTimeReport dual_time_step(const DualTimeOptions& dto, const ImplicitOptions& io) {
-    begin_physical_step(dto);
-    io.validate();
-    DualTimeReport rep;
-    for (Index m = 0; m < dto.max_inner; ++m) {
-      const ResidualNorms r = inner_iteration(io, m);
-      rep.add(r);
-      if (m + 1 >= dto.min_inner && dto.satisfied(rep.first_l2, r)) {
-        rep.converged = true;
-        break;
-      }
-    }
-    end_physical_step();
-    return rep;
+  /// step. Collective. time::dual_time_step (time/dual_time.hpp) over begin_physical_step,
+  /// inner_iteration and end_physical_step, which a coupled solver (coupling/) calls itself.
+  time::DualTimeReport dual_time_step(const time::DualTimeOptions& dto, const time::ImplicitOptions& io) {
+    return time::dual_time_step(*this, dto, io);
   }
 
   /// Starts physical step n -> n+1 of size dto.dt (BDF2 when dto.bdf2 and an earlier level
   /// exists, else BDF1); then inner_iteration() as often as the caller's criterion needs and
   /// end_physical_step(). Nothing moves in between but the state (and the grid, set_motion).
-  void begin_physical_step(const DualTimeOptions& dto) {
+  void begin_physical_step(const time::DualTimeOptions& dto) {
     dto.validate();
-    if (m_qn.empty()) start_physical_time();
-    m_bdf = dto.bdf2 && !m_qnm1.empty() ? std::array<Real, 3>{1.5, 2.0, 0.5} : std::array<Real, 3>{1.0, 1.0, 0.0};
-    m_physical_dt = dto.dt;
-    m_in_step = true;
+    m_levels.begin_step(m_u, dto.dt, dto.bdf2);
     m_implicit.invalidate_lhs();
-    if (dto.extrapolate && m_bdf[2] != 0)
-      m_extrapolation_kept = extrapolate_levels<D>(m_u, m_qn, m_qnm1, m_gas, [&](auto&& f) { for_each_local_block(f); });
+    if (dto.extrapolate && m_levels.second_order())
+      m_extrapolation_kept = extrapolate_levels<D>(m_u, m_levels.level_n(), *m_levels.level_nm1(), m_gas,
+                                                   [&](auto&& f) { for_each_local_block(f); });
   }
   /// Per local block, the cells that started the last extrapolated step from Q^n (not physical).
   [[nodiscard]] const std::vector<Index>& extrapolation_kept() const { return m_extrapolation_kept; }
   /// Inner iteration m (from 0) of the current physical step: one implicit pseudo iteration of
   /// eq. 41 at the pseudo CFL io.cfl_at(m); returns the norms of its right-hand side before the
   /// update. Throws NonPhysicalState (state restored). Collective.
-  ResidualNorms inner_iteration(const ImplicitOptions& io, Index m) {
-    require(m_in_step, "MultiBlockSolver::inner_iteration: call begin_physical_step first");
+  time::ResidualNorms inner_iteration(const time::ImplicitOptions& io, Index m) {
+    require(m_levels.in_step(), "MultiBlockSolver::inner_iteration: call begin_physical_step first");
     return implicit_iteration(io, io.cfl_at(m), true);
   }
   /// Gives up the current physical step: the state goes back to level n (which a step never
   /// changes), so the step can be begun again (e.g. at a lower pseudo CFL after NonPhysicalState).
   void abandon_physical_step() {
-    require(m_in_step && !m_qn.empty(), "MultiBlockSolver::abandon_physical_step: no physical step begun");
-    m_u = m_qn;
-    m_in_step = false;
+    require(m_levels.in_step(), "MultiBlockSolver::abandon_physical_step: no physical step begun");
+    m_levels.abandon(m_u);
     m_implicit.invalidate_lhs();
   }
   /// Ends the current physical step: the state becomes level n+1, the time advances.
   void end_physical_step() {
-    require(m_in_step, "MultiBlockSolver::end_physical_step: no physical step begun");
-    m_qnm1 = std::move(m_qn);
-    m_qn = m_u;
-    m_time += m_physical_dt;
-    ++m_steps;
-    m_in_step = false;
+    require(m_levels.in_step(), "MultiBlockSolver::end_physical_step: no physical step begun");
+    m_levels.end_step(m_u);
   }
 
   /// Everything the physical-time history depends on, for checkpoints: a solver restored from it
@@ -332,20 +313,19 @@ class MultiBlockSolver {
     Index steps = 0, iterations = 0;
   };
   [[nodiscard]] TimeLevels time_levels() const {
-    require(!m_in_step, "MultiBlockSolver::time_levels: inside a physical step");
-    return TimeLevels{m_u, m_qn, m_qnm1, m_time, m_steps, m_iterations};
+    require(!m_levels.in_step(), "MultiBlockSolver::time_levels: inside a physical step");
+    const State* qnm1 = m_levels.level_nm1();
+    return TimeLevels{m_u, m_levels.started() ? m_levels.level_n() : State{}, qnm1 ? *qnm1 : State{},
+                      m_levels.time(), m_levels.steps(), m_iterations};
   }
   void restore(TimeLevels t) {
     require(same_layout(t.u, m_u) && (t.qn.empty() || same_layout(t.qn, m_u)) &&
                 (t.qnm1.empty() || same_layout(t.qnm1, m_u)),
             "MultiBlockSolver::restore: the time levels do not match this solver's blocks");
     m_u = std::move(t.u);
-    m_qn = std::move(t.qn);
-    m_qnm1 = std::move(t.qnm1);
-    m_time = t.time;
-    m_steps = t.steps;
+    const bool has_qn = !t.qn.empty(), has_qnm1 = has_qn && !t.qnm1.empty();
+    m_levels.restore({std::move(t.qn), std::move(t.qnm1), has_qn, has_qnm1, t.time, t.steps});
     m_iterations = t.iterations;
-    m_in_step = false;
     m_implicit.invalidate_lhs();
   }
 
@@ -396,8 +376,8 @@ class MultiBlockSolver {
   void check_physical() const { solver::check_physical(m_blocks, m_u, m_gas, m_iterations); }
 
   /// One implicit pseudo iteration (see implicit_pseudo_step); with `unsteady`, the BDF term of
-  /// m_bdf and m_physical_dt against m_qn, m_qnm1 (eq. 41).
-  ResidualNorms implicit_iteration(const ImplicitOptions& io, Real cfl, bool unsteady) {
+  /// the step begun in m_levels (its coefficients, dt, Q^n and Q^{n-1}; eq. 41).
+  time::ResidualNorms implicit_iteration(const time::ImplicitOptions& io, Real cfl, bool unsteady) {
     residual(m_u, m_k);  // also fills every ghost of m_u
     const Index nl = local_blocks();
     auto& w = m_implicit;
@@ -406,7 +386,9 @@ class MultiBlockSolver {
     const bool rebuild = lhs == LhsUpdate::rebuild, new_diagonal = lhs != LhsUpdate::keep;
     if (rebuild) update_time_steps(cfl);
     if (lhs == LhsUpdate::refactor) m_min_dt = scale_time_steps(m_blocks, m_dt, m_min_dt, w.cfl_ratio());
-    const Real idt = unsteady ? 1.0 / m_physical_dt : 0.0;
+    const Real idt = unsteady ? 1.0 / m_levels.dt() : 0.0;
+    const State* qn = unsteady ? &m_levels.level_n() : nullptr;
+    const State* qnm1 = unsteady && m_levels.second_order() ? m_levels.level_nm1() : nullptr;
     std::vector<Real> sums(std::size_t(nl), 0.0), maxes(std::size_t(nl), 0.0);
     for_each_local_block([&](Index l) {
       const auto ls = std::size_t(l);
@@ -426,15 +408,15 @@ class MultiBlockSolver {
       const Field* source = nullptr;
       if constexpr (P::turbulent) source = &m_viscous.source_jacobian[ls];
       std::tie(sums[ls], maxes[ls]) = assemble_bdf_system<D>(
-          geo, n_vars, m_k[ls], m_u[ls], unsteady ? &m_qn[ls] : nullptr,
-          unsteady && m_bdf[2] != 0 ? &m_qnm1[ls] : nullptr, m_bdf, idt, m_dt[ls], new_diagonal, source, D + 2,
+          geo, n_vars, m_k[ls], m_u[ls], qn ? &(*qn)[ls] : nullptr, qnm1 ? &(*qnm1)[ls] : nullptr,
+          m_levels.coefficients(), idt, m_dt[ls], new_diagonal, source, D + 2,
           w.rhs[ls], w.diag[ls]);
       Field& dq = w.dq[ls];
       std::fill(dq.raw(), dq.raw() + dq.size(), 0.0);
       if (rebuild) w.update_boundary_jacobians(m_blocks, m_u, m_kernels, m_gas, l);
       if (lhs == LhsUpdate::refactor) w.lgs[ls].refactor(w.diag[ls], io.line_axis_of(m_blocks.global_id(l)));
     });
-    ResidualNorms norms;
+    time::ResidualNorms norms;
     norms.l2 = std::sqrt(m_blocks.sum_by_block(sums) / static_cast<Real>(total_cells()));
     Real mx = 0;
     for (Real x : maxes) mx = std::max(mx, x);
@@ -482,16 +464,12 @@ class MultiBlockSolver {
   std::vector<Field> m_dt;
   std::array<State, 3> m_work;
   // implicit and dual-time state
-  State m_k, m_qn, m_qnm1;
+  State m_k;
+  time::BdfLevels<State> m_levels;  ///< Q^n, Q^{n-1}, time, steps, the step's BDF coefficients
   ImplicitWorkspace<D, gas_type> m_implicit;
-  std::array<Real, 3> m_bdf{1.0, 1.0, 0.0};
   std::vector<Index> m_extrapolation_kept;
   ViscousData<D, gas_type, P> m_viscous;
-  Real m_physical_dt = 1;
-  bool m_in_step = false;
   mesh::RigidMotion<D> m_motion;
-  Real m_time = 0;
-  Index m_steps = 0;
   ResidualTimings m_timings;
   Index m_iterations = 0;
   Real m_min_dt = 0;

@@ -12,7 +12,7 @@
 #include "hilde/core/assert.hpp"
 #include "hilde/core/types.hpp"
 #include "hilde/solver/errors.hpp"
-#include "hilde/solver/implicit_options.hpp"
+#include "hilde/time/implicit_options.hpp"
 
 namespace hilde::solver {
 
@@ -34,9 +34,9 @@ struct StepRetryOptions {
 /// `on_retry(error, options, retry_number)` (a warning), and the step again. Returns what the
 /// successful step returned; rethrows the error of the last allowed try.
 template <class Step, class Rollback, class OnRetry>
-auto step_with_retry(const ImplicitOptions& io, Step&& step, Rollback&& rollback, OnRetry&& on_retry,
+auto step_with_retry(const time::ImplicitOptions& io, Step&& step, Rollback&& rollback, OnRetry&& on_retry,
                      const StepRetryOptions& ro = {}) {
-  ImplicitOptions step_io = io;
+  time::ImplicitOptions step_io = io;
   for (int attempt = 0;; ++attempt) {
     try {
       return step(step_io);

@@ -16,7 +16,7 @@
 #include "hilde/mesh/metrics.hpp"
 #include "hilde/mesh/structured_grid.hpp"
 #include "hilde/solver/block_tridiagonal.hpp"
-#include "hilde/solver/implicit_options.hpp"
+#include "hilde/time/implicit_options.hpp"
 #include "hilde/solver/line_gauss_seidel.hpp"
 #include "support/random_states.hpp"
 
@@ -275,22 +275,22 @@ TEST_CASE("Roe-type dissipation matrix is |A|", "[implicit][flux]") {
 }
 
 TEST_CASE("implicit and dual-time options are validated", "[implicit]") {
-  solver::ImplicitOptions io;
+  time::ImplicitOptions io;
   io.cfl_start = 2 * io.cfl;
   CHECK_THROWS_WITH(io.validate(), Catch::Contains("cfl_start"));
   io = {};
   CHECK(io.cfl_at(0) == Approx(io.cfl_start));
   CHECK(io.cfl_at(io.cfl_ramp) == io.cfl);
   CHECK(io.cfl_at(io.cfl_ramp / 2) == Approx(std::sqrt(io.cfl_start * io.cfl)));
-  solver::DualTimeOptions dt;
+  time::DualTimeOptions dt;
   dt.dt = 0;
   CHECK_THROWS_WITH(dt.validate(), Catch::Contains("dt must be > 0"));
   dt = {};
   CHECK(dt.satisfied(1.0, {0.9e-4, 1.0}));
   CHECK_FALSE(dt.satisfied(1.0, {1.1e-4, 1e-9}));
-  dt.criterion = solver::InnerCriterion::max_norm;
+  dt.criterion = time::InnerCriterion::max_norm;
   CHECK(dt.satisfied(1.0, {1.1e-4, 1e-9}));
-  dt.criterion = solver::InnerCriterion::either;
+  dt.criterion = time::InnerCriterion::either;
   CHECK(dt.satisfied(1.0, {1.0, 1e-9}));
   // a kept left-hand side needs the kept line systems
   io = {};

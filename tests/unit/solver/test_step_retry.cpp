@@ -16,21 +16,21 @@ solver::NonPhysicalState failure(int k) {
 }  // namespace
 
 TEST_CASE("step_with_retry: lowers the CFL and rolls back until the step succeeds", "[solver][retry]") {
-  solver::ImplicitOptions io;
+  time::ImplicitOptions io;
   io.cfl = 1000;
   io.cfl_start = 500;
   std::vector<Real> cfls, starts;
   int rollbacks = 0, warnings = 0;
   const int result = solver::step_with_retry(
       io,
-      [&](const solver::ImplicitOptions& o) {
+      [&](const time::ImplicitOptions& o) {
         cfls.push_back(o.cfl);
         starts.push_back(o.cfl_start);
         if (cfls.size() < 3) throw failure(int(cfls.size()));
         return 42;
       },
       [&] { ++rollbacks; },
-      [&](const solver::NonPhysicalState& e, const solver::ImplicitOptions& o, int retry) {
+      [&](const solver::NonPhysicalState& e, const time::ImplicitOptions& o, int retry) {
         ++warnings;
         CHECK(retry == warnings);
         CHECK(o.cfl == cfls.back() / 10);
@@ -44,14 +44,14 @@ TEST_CASE("step_with_retry: lowers the CFL and rolls back until the step succeed
 }
 
 TEST_CASE("step_with_retry: the last failure reaches the caller; the CFL has a floor", "[solver][retry]") {
-  solver::ImplicitOptions io;
+  time::ImplicitOptions io;
   io.cfl = 0.05;
   io.cfl_start = 0.01;
   std::vector<Real> cfls;
   int rollbacks = 0;
   CHECK_THROWS_AS(solver::step_with_retry(
                       io,
-                      [&](const solver::ImplicitOptions& o) -> int {
+                      [&](const time::ImplicitOptions& o) -> int {
                         cfls.push_back(o.cfl);
                         throw failure(0);
                       },
@@ -65,7 +65,7 @@ TEST_CASE("step_with_retry: the last failure reaches the caller; the CFL has a f
   // another error type is not retried
   int calls = 0;
   CHECK_THROWS_AS(solver::step_with_retry(
-                      io, [&](const solver::ImplicitOptions&) -> int { ++calls; throw std::runtime_error("io"); },
+                      io, [&](const time::ImplicitOptions&) -> int { ++calls; throw std::runtime_error("io"); },
                       [] {}, [](const auto&, const auto&, int) {}),
                   std::runtime_error);
   CHECK(calls == 1);

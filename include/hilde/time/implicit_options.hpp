@@ -12,7 +12,7 @@
 #include "hilde/core/assert.hpp"
 #include "hilde/core/types.hpp"
 
-namespace hilde::solver {
+namespace hilde::time {
 
 /// Implicit Euler in pseudo time with line Gauss–Seidel relaxation.
 struct ImplicitOptions {
@@ -166,4 +166,4 @@ struct DualTimeReport {
   }
 };
 
-}  // namespace hilde::solver
+}  // namespace hilde::time
