@@ -113,13 +113,13 @@ TEST_CASE("steady_airfoil: coarse NLR 7301 at M = 0.5, alpha = 2 deg through the
   CHECK(r.cells == 64 * 32);
   CHECK(r.blocks == 8);
   CHECK(r.wall_seconds < 30);
-  CHECK(r.drop_orders > 1.0);  // measured: 2.4 orders after 400 iterations
-  // a cambered 16.5 % section at 2 deg: positive lift of order one, nose-down moment (measured
-  // 0.60 and -0.09 after 400 iterations, still moving; the converged inviscid value is near 0.7)
-  CHECK(r.cl > 0.3);
-  CHECK(r.cl < 1.2);
-  CHECK(r.cm < 0);
-  CHECK(r.cm > -0.3);
+  // a cambered 16.5 % section at 2 deg: lift of order one, a nose-down moment, still moving after
+  // 400 explicit iterations (the converged inviscid value is near 0.7). Stored norms of the present
+  // result (2026-12-25, the same with 1 and 2 threads): a change of the scheme or the driver shows.
+  CHECK(r.drop_orders == Approx(1.4821160628282117).epsilon(1e-9));
+  CHECK(r.cl == Approx(0.61557480179413337).epsilon(1e-9));
+  CHECK(r.cd == Approx(-0.0060113330382972584).epsilon(1e-9));
+  CHECK(r.cm == Approx(-0.079435344745453648).epsilon(1e-9));
   CHECK(std::abs(r.chord - 1.0) < 1e-5);  // the re-splined leading edge is not exactly the file's
 
   // surface.csv: x, y, cp, cf of the 64 wall faces (cf = 0: inviscid); history.csv: one row per iteration
@@ -176,14 +176,13 @@ TEST_CASE("steady_airfoil: the implicit scheme converges the coarse case far fas
   INFO(r.stop_detail << ", drop " << r.drop_orders << " orders in " << r.iterations << " iterations, cl " << r.cl
                      << ", cm " << r.cm);
   CHECK(r.iterations == 400);
-  // in 400 iterations the explicit scheme gets 2.4 orders (test above) with c_l still at 0.60;
+  // in 400 iterations the explicit scheme gets 1.5 orders (test above) with c_l still at 0.62;
   // the implicit one (Roe-type LHS) 5.21 orders, c_l 0.7054, c_m -0.1059 (Rusanov-type LHS: 4.29
-  // orders, c_l 0.7014)
-  CHECK(r.drop_orders > 4.5);
-  CHECK(r.cl > 0.68);
-  CHECK(r.cl < 0.72);
-  CHECK(r.cm < -0.09);
-  CHECK(r.cm > -0.12);
+  // orders, c_l 0.7014). Stored norms of the present result (2026-12-25).
+  CHECK(r.drop_orders == Approx(5.2060959671343969).epsilon(1e-9));
+  CHECK(r.cl == Approx(0.70540193319833189).epsilon(1e-9));
+  CHECK(r.cd == Approx(0.0046951174633739524).epsilon(1e-9));
+  CHECK(r.cm == Approx(-0.10594360969948381).epsilon(1e-9));
 }
 
 TEST_CASE("steady_airfoil: RANS mode (SA, no-slip wall) on the coarse case", "[regression][airfoil][turbulence]") {
@@ -199,13 +198,14 @@ TEST_CASE("steady_airfoil: RANS mode (SA, no-slip wall) on the coarse case", "[r
   INFO(r.stop_detail << ", drop " << r.drop_orders << ", cl " << r.cl << ", cd " << r.cd << ", y+ max " << r.y_plus_max
                      << " mean " << r.y_plus_mean);
   CHECK(r.stop == ex::StopReason::max_iterations);
-  CHECK(r.drop_orders > 4.0);  // measured 5.59 (Roe-type LHS; 4.14 with the Rusanov-type one)
-  // viscous: less lift than the inviscid 0.70 of this case, friction drag on top of the pressure drag
-  CHECK(r.cl > 0.3);
-  CHECK(r.cl < 0.7);
-  CHECK(r.cd > 0.01);
-  CHECK(r.y_plus_max > 0.3);  // the grid's first spacing is for y+ = 1 at flow.reynolds
-  CHECK(r.y_plus_max < 5.0);
+  // 5.59 orders with the Roe-type LHS (4.14 with the Rusanov-type one); viscous: less lift than the
+  // inviscid 0.70 of this case, friction drag on top of the pressure drag; y+ near the grid's 1 at
+  // flow.reynolds. Stored norms of the present result (2026-12-25).
+  CHECK(r.drop_orders == Approx(5.5886771913035451).epsilon(1e-9));
+  CHECK(r.cl == Approx(0.44821591250288717).epsilon(1e-9));
+  CHECK(r.cd == Approx(0.025376226789576295).epsilon(1e-9));
+  CHECK(r.cm == Approx(-0.057961390999119781).epsilon(1e-9));
+  CHECK(r.y_plus_max == Approx(1.3209664640070211).epsilon(1e-9));
   int positive = 0;
   for (const auto& p : r.surface) positive += p[3] > 0;
   CHECK(positive > 40);  // attached flow over most of the 64 faces
