@@ -4,8 +4,11 @@
 // process, forces and surface data agree, and 1 or 2 OpenMP threads change nothing. Also the
 // distributed halo exchange against the serial one (aligned and oriented blocks), and a
 // non-physical state failing alike on every rank; in 3D, the exchange of coordinates across a
-// translated periodic span. Every check is a CHECK, never a REQUIRE: a rank leaving a test case
-// early would leave the others waiting in a collective.
+// translated periodic span; and the 3D RANS/DDES composition of lco3d (WENO5 + LDE + Central4 +
+// SA-DDES) on the NLR 7301 section extruded into 24 blocks, implicit and dual time, bitwise against
+// the same 24 blocks in one process, and with 1 and 2 threads (the 3D DES issue's verification iv).
+// Every check is a CHECK, never a REQUIRE: a rank leaving a test case early would leave the others
+// waiting in a collective.
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 
@@ -18,8 +21,10 @@
 #include <vector>
 
 #include "hilde/flux/low_diffusion_ecusp.hpp"
+#include "hilde/mesh/airfoil.hpp"
 #include "hilde/mesh/extrude.hpp"
 #include "hilde/mesh/metrics.hpp"
+#include "hilde/mesh/ogrid.hpp"
 #include "hilde/parallel/block_partition.hpp"
 #include "hilde/parallel/communicator.hpp"
 #include "hilde/parallel/mpi_communicator.hpp"
@@ -27,6 +32,10 @@
 #include "hilde/solver/halo.hpp"
 #include "hilde/solver/halo_exchange.hpp"
 #include "hilde/solver/multiblock_solver.hpp"
+#include "hilde/solver/physics.hpp"
+#include "hilde/turbulence/des.hpp"
+#include "hilde/viscous/central4.hpp"
+#include "support/airfoils.hpp"
 #include "support/ellipse_ogrid.hpp"
 #include "support/orientations.hpp"
 
@@ -297,6 +306,127 @@ TEST_CASE("a non-physical state fails on every rank as in one process", "[mpi][m
   bool restored = before.size() == dist.state().size();
   for (std::size_t l = 0; restored && l < before.size(); ++l) restored = same_bits(before[l], dist.state()[l]);
   CHECK(restored);
+}
+
+namespace {
+using Des3d = solver::Rans<viscous::Central4, turbulence::SpalartAllmarasHybrid>;
+template <class C>
+using DesSolver = solver::MultiBlockSolver<3, reconstruction::Weno5, flux::LowDiffusionECusp, time::SspRk3, 1, C, Des3d>;
+
+/// The NLR 7301 O-grid at 65 x 33 nodes (y+ 1 at Re 1.727e6), 4 x 2 blocks, extruded over 0.3 c in
+/// 9 cells and 3 span blocks with periodic ends: 24 blocks of 16 x 16 x 3 cells, as lco3d builds them.
+const mesh::MultiBlockGrid<3>& des_grid() {
+  static const mesh::MultiBlockGrid<3> g = [] {
+    mesh::OGridOptions o;
+    o.ni = 65;
+    o.nj = 33;
+    const auto og = mesh::generate_ogrid(mesh::read_airfoil(test_support::nlr7301_path()), o);
+    mesh::Extrusion e;
+    e.span = 0.3;
+    e.nodes = 10;
+    e.blocks = 3;
+    return mesh::extrude(mesh::split_block<2>(og.grid, mesh::o_grid_sides(mesh::SideKind::no_slip_wall), {4, 2}), e);
+  }();
+  return g;
+}
+
+template <class C>
+DesSolver<C> des_solver(C comm = C{}) {
+  const Des3d physics{viscous::Transport<>(1.727e6, 0.5, 1.4, gas::Sutherland(273.0)),
+                      turbulence::SpalartAllmarasHybrid(turbulence::HybridMode::ddes)};
+  gas::IdealGas<3, 1>::Primitive w;
+  const Real alpha = 2.0 * 3.14159265358979323846 / 180.0;
+  w.rho = 1;
+  w.u << std::cos(alpha), std::sin(alpha), 0;
+  w.p = 1.0 / (1.4 * 0.25);
+  w.phi = physics.model.far_field_values();
+  return DesSolver<C>(des_grid(), w, {}, {}, {}, {}, {}, std::move(comm), physics);
+}
+}  // namespace
+
+TEST_CASE("3D DDES (lco3d's composition): 24 blocks on any number of ranks give the one-process run bit for bit",
+          "[mpi][3d][des]") {
+  Mpi comm;
+  auto one = des_solver<Serial>();
+  auto dist = des_solver<Mpi>(Mpi{});
+  CHECK(dist.blocks() == 24);
+  time::ImplicitOptions io;
+  io.cfl = 20;
+  io.cfl_ramp = 4;
+  int bitwise = 0, total = 0;
+  for (int it = 0; it < 4; ++it) {
+    const auto r1 = one.implicit_pseudo_step(io), rd = dist.implicit_pseudo_step(io);
+    bitwise += r1.l2 == rd.l2 && r1.max == rd.max;
+    ++total;
+  }
+  time::DualTimeOptions dt;
+  dt.dt = 0.05;
+  dt.max_inner = 3;
+  for (int step = 0; step < 2; ++step) {
+    const auto r1 = one.dual_time_step(dt, io), rd = dist.dual_time_step(dt, io);
+    bitwise += r1.inner == rd.inner && r1.last_l2 == rd.last_l2 && r1.last_max == rd.last_max;
+    ++total;
+  }
+  INFO("rank " << comm.rank() << " of " << comm.size());
+  CHECK(bitwise == total);
+  // the cells bit for bit; not the ghosts: in 3D the edge and corner ghosts that no stencil reads
+  // are left from different exchange orders (measured: about 2 % of the ghost values differ)
+  bool same = true;
+  for (int l = 0; l < dist.local_blocks(); ++l) {
+    const int b = dist.partition().global_id(l);
+    const auto& ud = dist.state()[std::size_t(l)];
+    const auto& u1 = one.state()[std::size_t(b)];
+    solver::for_each_cell<3>(dist.geometry(b).cells(), [&](const std::array<Index, 3>& i) {
+      same = same && std::memcmp(ud.cell(i), u1.cell(i), 6 * sizeof(Real)) == 0;
+    });
+  }
+  CHECK(same);
+  const auto fd = dist.forces(), f1 = one.forces();
+  CHECK(fd.cl == f1.cl);
+  CHECK(fd.cd == f1.cd);
+  CHECK(fd.cm == f1.cm);
+  CHECK(fd.cz == f1.cz);
+  CHECK(std::isfinite(fd.cl));
+  CHECK(fd.cl > 0);  // a cambered section at 2 deg lifts
+  // the RANS/LES switch of DDES, per local block, is the one-process one
+  bool same_switch = dist.des_switch().size() == std::size_t(dist.local_blocks());
+  for (int l = 0; same_switch && l < dist.local_blocks(); ++l)
+    same_switch = dist.des_switch()[std::size_t(l)] == one.des_switch()[std::size_t(dist.partition().global_id(l))];
+  CHECK(same_switch);
+}
+
+TEST_CASE("3D DDES: 1 and 2 OpenMP threads give the same norms and cells", "[mpi][3d][des][openmp]") {
+#if defined(HILDE_USE_OPENMP) && defined(_OPENMP)
+  const int saved = omp_get_max_threads();
+  auto run = [](int threads, std::vector<Real>& history) {
+    omp_set_num_threads(threads);
+    auto s = des_solver<Mpi>(Mpi{});
+    time::ImplicitOptions io;
+    io.cfl = 20;
+    io.cfl_ramp = 4;
+    for (int it = 0; it < 3; ++it) {
+      const auto r = s.implicit_pseudo_step(io);
+      history.push_back(r.l2);
+      history.push_back(r.max);
+    }
+    return s;
+  };
+  std::vector<Real> h1, h2;
+  const auto s1 = run(1, h1), s2 = run(2, h2);
+  omp_set_num_threads(saved);
+  CHECK(h1 == h2);
+  bool same = true;
+  for (int l = 0; l < s1.local_blocks(); ++l) {
+    const int b = s1.partition().global_id(l);
+    solver::for_each_cell<3>(s1.geometry(b).cells(), [&](const std::array<Index, 3>& i) {
+      same = same && std::memcmp(s1.state()[std::size_t(l)].cell(i), s2.state()[std::size_t(l)].cell(i),
+                                 6 * sizeof(Real)) == 0;
+    });
+  }
+  CHECK(same);
+#else
+  WARN("built without OpenMP: nothing to compare");
+#endif
 }
 
 int main(int argc, char* argv[]) {
