@@ -64,6 +64,7 @@
 #include "hilde/solver/residual.hpp"
 #include "hilde/solver/residual_form.hpp"
 #include "hilde/solver/residual_transverse.hpp"
+#include "hilde/solver/scheme.hpp"
 #include "hilde/structure/concepts.hpp"
 #include "hilde/structure/forced_then_free.hpp"
 #include "hilde/structure/pitch_plunge_2dof.hpp"

@@ -10,6 +10,7 @@
 #include "hilde/reconstruction/weno5.hpp"
 #include "hilde/solver/multiblock_solver.hpp"
 #include "hilde/solver/physics.hpp"
+#include "hilde/solver/scheme.hpp"
 #include "hilde/turbulence/des.hpp"
 #include "hilde/viscous/central4.hpp"
 
@@ -19,8 +20,7 @@ namespace hilde::examples::lco3d {
 /// the run-time hybrid length scale.
 using Rans3d = solver::Rans<viscous::Central4, turbulence::SpalartAllmarasHybrid>;
 /// WENO5 + LDE + Central4 + SA / DES97 / DDES on 3D multi-block grids, one process (OpenMP over the blocks).
-using RansSolver3dLDE = solver::MultiBlockSolver<3, reconstruction::Weno5, flux::LowDiffusionECusp, time::SspRk3, 1,
-                                                 parallel::SerialCommunicator, Rans3d>;
+using RansSolver3dLDE = solver::FlowSolver<3, solver::Scheme<reconstruction::Weno5, flux::LowDiffusionECusp, Rans3d>>;
 
 }  // namespace hilde::examples::lco3d
 

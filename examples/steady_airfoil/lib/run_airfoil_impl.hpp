@@ -19,6 +19,7 @@
 #include "hilde/mesh/block_topology.hpp"
 #include "hilde/solver/errors.hpp"
 #include "hilde/solver/multiblock_solver.hpp"
+#include "hilde/solver/scheme.hpp"
 #include "hilde/solver/physics.hpp"
 #include "hilde/reconstruction/weno5.hpp"
 #include "hilde/viscous/central4.hpp"
@@ -70,10 +71,8 @@ inline AirfoilLaminar airfoil_laminar(const SteadyAirfoilConfig& cfg) {
   return AirfoilLaminar{viscous::Transport<>(cfg.flow_reynolds, cfg.mach, cfg.gamma, gas::Sutherland(cfg.t_inf))};
 }
 /// The two laminar solver types (solver_laminar_weno5_lde.cpp, solver_laminar_weno5_roe.cpp).
-using LaminarSolverLDE = solver::MultiBlockSolver<2, reconstruction::Weno5, flux::LowDiffusionECusp, time::SspRk3, 0,
-                                                  parallel::SerialCommunicator, AirfoilLaminar>;
-using LaminarSolverRoe = solver::MultiBlockSolver<2, reconstruction::Weno5, flux::Roe, time::SspRk3, 0,
-                                                  parallel::SerialCommunicator, AirfoilLaminar>;
+using LaminarSolverLDE = solver::FlowSolver<2, solver::Scheme<reconstruction::Weno5, flux::LowDiffusionECusp, AirfoilLaminar>>;
+using LaminarSolverRoe = solver::FlowSolver<2, solver::Scheme<reconstruction::Weno5, flux::Roe, AirfoilLaminar>>;
 
 /// Whether the far field of the run carries the point vortex (flow.vortex_correction), and why not
 /// when it applies automatically and does not. Throws std::invalid_argument when the case asks for
@@ -100,10 +99,8 @@ inline VortexDecision decide_vortex(const SteadyAirfoilConfig& cfg, const Airfoi
 
 /// The two RANS solver types, each instantiated once (examples/airfoil/lib/solver_rans_weno5_lde.cpp,
 /// solver_rans_weno5_roe.cpp) and used by steady_airfoil and lco2d.
-using RansSolverLDE = solver::MultiBlockSolver<2, reconstruction::Weno5, flux::LowDiffusionECusp, time::SspRk3, 1,
-                                               parallel::SerialCommunicator, AirfoilRans>;
-using RansSolverRoe = solver::MultiBlockSolver<2, reconstruction::Weno5, flux::Roe, time::SspRk3, 1,
-                                               parallel::SerialCommunicator, AirfoilRans>;
+using RansSolverLDE = solver::FlowSolver<2, solver::Scheme<reconstruction::Weno5, flux::LowDiffusionECusp, AirfoilRans>>;
+using RansSolverRoe = solver::FlowSolver<2, solver::Scheme<reconstruction::Weno5, flux::Roe, AirfoilRans>>;
 
 /// A stall is "no new minimum of the residual, lower than this factor times the best so far, for
 /// cfg.stall_iterations iterations" (docs/cases.md, solver.stall_iterations).

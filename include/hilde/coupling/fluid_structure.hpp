@@ -65,7 +65,7 @@ struct CouplingOptions {
 
 /// What one coupled physical step did.
 struct StepReport {
-  time::DualTimeReport flow;   ///< inner iterations and flow norms (converged: both criteria)
+  time::DualTimeReport flow;     ///< inner iterations and flow norms (converged: both criteria)
   bool loads_settled = false;    ///< the step ended on CouplingOptions::loads_tolerance
   Real structure_residual = 0;   ///< max-norm of the last structural residual
   Index structure_iterations = 0;

@@ -35,7 +35,6 @@
 #include "hilde/solver/block_set.hpp"
 #include "hilde/solver/curvilinear_boundary.hpp"
 #include "hilde/solver/errors.hpp"
-#include "hilde/time/implicit_options.hpp"
 #include "hilde/solver/implicit_workspace.hpp"
 #include "hilde/solver/level_extrapolation.hpp"
 #include "hilde/solver/local_time_step.hpp"
@@ -49,6 +48,7 @@
 #include "hilde/time/bdf_levels.hpp"
 #include "hilde/time/concepts.hpp"
 #include "hilde/time/dual_time.hpp"
+#include "hilde/time/implicit_options.hpp"
 #include "hilde/time/ssp_rk3.hpp"
 
 namespace hilde::solver {
