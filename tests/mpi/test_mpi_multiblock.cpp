@@ -74,6 +74,23 @@ Real max_state_difference(const A& dist, const B& one) {
   return diff;
 }
 
+/// Runs `pseudo` implicit pseudo iterations and then `steps` dual-time steps of dt on both solvers
+/// (the same options); returns how many of them gave bitwise equal norms, and their number.
+template <class A, class B>
+std::pair<int, int> same_iterations(A& ref, B& dist, const time::ImplicitOptions& io, int pseudo,
+                                    const time::DualTimeOptions& dt, int steps) {
+  int bitwise = 0, total = 0;
+  for (int it = 0; it < pseudo; ++it, ++total) {
+    const auto r = ref.implicit_pseudo_step(io), d = dist.implicit_pseudo_step(io);
+    bitwise += r.l2 == d.l2 && r.max == d.max;
+  }
+  for (int step = 0; step < steps; ++step, ++total) {
+    const auto r = ref.dual_time_step(dt, io), d = dist.dual_time_step(dt, io);
+    bitwise += r.inner == d.inner && r.last_l2 == d.last_l2 && r.last_max == d.last_max;
+  }
+  return {bitwise, total};
+}
+
 template <int D>
 bool same_bits(const solver::BlockField<D>& a, const solver::BlockField<D>& b) {
   return a.size() == b.size() && std::memcmp(a.raw(), b.raw(), a.size() * sizeof(Real)) == 0;
@@ -226,20 +243,10 @@ TEST_CASE("implicit line Gauss-Seidel and dual time: any number of ranks gives t
   time::ImplicitOptions io;
   io.cfl = 50;
   io.cfl_ramp = 5;
-  int bitwise = 0, total = 0;
-  for (int it = 0; it < 8; ++it) {
-    const auto r8 = eight.implicit_pseudo_step(io), rd = dist.implicit_pseudo_step(io);
-    bitwise += r8.l2 == rd.l2 && r8.max == rd.max;
-    ++total;
-  }
   time::DualTimeOptions dt;
   dt.dt = 0.5;
   dt.max_inner = 4;
-  for (int step = 0; step < 3; ++step) {
-    const auto r8 = eight.dual_time_step(dt, io), rd = dist.dual_time_step(dt, io);
-    bitwise += r8.inner == rd.inner && r8.last_l2 == rd.last_l2 && r8.last_max == rd.last_max;
-    ++total;
-  }
+  const auto [bitwise, total] = same_iterations(eight, dist, io, 8, dt, 3);
   CHECK(bitwise == total);
   bool same = true;
   for (int l = 0; l < dist.local_blocks(); ++l) {
@@ -353,20 +360,10 @@ TEST_CASE("3D DDES (lco3d's composition): 24 blocks on any number of ranks give 
   time::ImplicitOptions io;
   io.cfl = 20;
   io.cfl_ramp = 4;
-  int bitwise = 0, total = 0;
-  for (int it = 0; it < 4; ++it) {
-    const auto r1 = one.implicit_pseudo_step(io), rd = dist.implicit_pseudo_step(io);
-    bitwise += r1.l2 == rd.l2 && r1.max == rd.max;
-    ++total;
-  }
   time::DualTimeOptions dt;
   dt.dt = 0.05;
   dt.max_inner = 3;
-  for (int step = 0; step < 2; ++step) {
-    const auto r1 = one.dual_time_step(dt, io), rd = dist.dual_time_step(dt, io);
-    bitwise += r1.inner == rd.inner && r1.last_l2 == rd.last_l2 && r1.last_max == rd.last_max;
-    ++total;
-  }
+  const auto [bitwise, total] = same_iterations(one, dist, io, 4, dt, 2);
   INFO("rank " << comm.rank() << " of " << comm.size());
   CHECK(bitwise == total);
   // the cells bit for bit; not the ghosts: in 3D the edge and corner ghosts that no stencil reads
