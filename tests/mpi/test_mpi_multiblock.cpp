@@ -95,6 +95,17 @@ template <int D>
 bool same_bits(const solver::BlockField<D>& a, const solver::BlockField<D>& b) {
   return a.size() == b.size() && std::memcmp(a.raw(), b.raw(), a.size() * sizeof(Real)) == 0;
 }
+
+/// Whether the cells of two fields (not their ghosts) hold the same bits.
+template <int D>
+bool same_cells(const solver::BlockField<D>& a, const solver::BlockField<D>& b) {
+  bool same = a.cells() == b.cells() && a.n_vars() == b.n_vars();
+  if (same)
+    solver::for_each_cell<D>(a.cells(), [&](const std::array<Index, D>& i) {
+      same = same && std::memcmp(a.cell(i), b.cell(i), std::size_t(a.n_vars()) * sizeof(Real)) == 0;
+    });
+  return same;
+}
 }  // namespace
 
 TEST_CASE("the blocks are spread over all ranks", "[mpi]") {
@@ -369,14 +380,8 @@ TEST_CASE("3D DDES (lco3d's composition): 24 blocks on any number of ranks give 
   // the cells bit for bit; not the ghosts: in 3D the edge and corner ghosts that no stencil reads
   // are left from different exchange orders (measured: about 2 % of the ghost values differ)
   bool same = true;
-  for (int l = 0; l < dist.local_blocks(); ++l) {
-    const int b = dist.partition().global_id(l);
-    const auto& ud = dist.state()[std::size_t(l)];
-    const auto& u1 = one.state()[std::size_t(b)];
-    solver::for_each_cell<3>(dist.geometry(b).cells(), [&](const std::array<Index, 3>& i) {
-      same = same && std::memcmp(ud.cell(i), u1.cell(i), 6 * sizeof(Real)) == 0;
-    });
-  }
+  for (int l = 0; l < dist.local_blocks(); ++l)
+    same = same && same_cells(dist.state()[std::size_t(l)], one.state()[std::size_t(dist.partition().global_id(l))]);
   CHECK(same);
   const auto fd = dist.forces(), f1 = one.forces();
   CHECK(fd.cl == f1.cl);
@@ -412,14 +417,9 @@ TEST_CASE("3D DDES: 1 and 2 OpenMP threads give the same norms and cells", "[mpi
   const auto s1 = run(1, h1), s2 = run(2, h2);
   omp_set_num_threads(saved);
   CHECK(h1 == h2);
-  bool same = true;
-  for (int l = 0; l < s1.local_blocks(); ++l) {
-    const int b = s1.partition().global_id(l);
-    solver::for_each_cell<3>(s1.geometry(b).cells(), [&](const std::array<Index, 3>& i) {
-      same = same && std::memcmp(s1.state()[std::size_t(l)].cell(i), s2.state()[std::size_t(l)].cell(i),
-                                 6 * sizeof(Real)) == 0;
-    });
-  }
+  bool same = s1.local_blocks() == s2.local_blocks();
+  for (int l = 0; same && l < s1.local_blocks(); ++l)
+    same = same_cells(s1.state()[std::size_t(l)], s2.state()[std::size_t(l)]);
   CHECK(same);
 #else
   WARN("built without OpenMP: nothing to compare");
